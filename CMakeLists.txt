@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.25)
+project(iglic VERSION 0.1.0 DESCRIPTION "The Initial Grasp Liftability Chart" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(IGLIC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(IGLIC_BUILD_BENCHMARKS "Build the Google Benchmark target" OFF)
+option(IGLIC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(IGLIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(IGLIC_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
+
+# Warnings for our own targets only.
+add_library(iglic_warnings INTERFACE)
+target_compile_options(iglic_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+  $<$<BOOL:${IGLIC_WARNINGS_AS_ERRORS}>:-Werror>)
+
+if(IGLIC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The core: the mechanics and the chart's geometry as data. Eigen only.
+add_library(iglic_core STATIC
+  src/core/angles.cc
+  src/core/liftability.cc
+  src/core/wrench.cc
+)
+target_include_directories(iglic_core PUBLIC src)
+target_link_libraries(iglic_core PUBLIC Eigen3::Eigen PRIVATE iglic_warnings)
+
+# Reading grasps and writing results: CSV, JSON Lines, JSON, text.
+add_library(iglic_io STATIC
+  src/io/atomic_file.cc
+  src/io/explain.cc
+  src/io/grasp_reader.cc
+  src/io/number_text.cc
+  src/io/result_writer.cc
+  src/io/streams.cc
+  src/io/text_quote.cc
+)
+target_link_libraries(iglic_io PUBLIC iglic_core PRIVATE nlohmann_json::nlohmann_json iglic_warnings)
+
+# The command line.
+add_executable(iglic
+  cli/main.cc
+  cli/angle_arguments.cc
+  cli/classify_command.cc
+)
+target_include_directories(iglic PRIVATE cli)
+target_compile_definitions(iglic PRIVATE IGLIC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(iglic PRIVATE iglic_io CLI11::CLI11 iglic_warnings)
+
+if(IGLIC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(IGLIC_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+if(IGLIC_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -1,0 +1,266 @@
+#include "classify_command.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <iostream>
+#include <memory>
+
+#include "core/liftability.h"
+#include "exit_status.h"
+#include "io/atomic_file.h"
+#include "io/grasp_reader.h"
+#include "io/number_text.h"
+#include "io/result_writer.h"
+#include "io/streams.h"
+
+namespace iglic::cli {
+namespace {
+
+void print_error(std::string_view message) { std::cerr << "iglic: " << message << '\n'; }
+
+// Classifies each record as it arrives and writes its row before the next is read.
+class ClassifyingVisitor : public io::GraspVisitor {
+ public:
+  ClassifyingVisitor(io::ResultWriter& writer, io::OutputSink& sink, bool keep_going)
+      : writer_(writer), sink_(sink), keep_going_(keep_going) {}
+
+  bool on_grasp(const io::GraspInput& input) override {
+    writer_.write(input, classify(input.grasp));
+    return !sink_.failed();
+  }
+  bool on_record_error(const io::RecordError& error) override {
+    had_bad_record_ = true;
+    print_error(error.message);
+    if (!keep_going_) return false;
+    writer_.write_error(error);
+    return !sink_.failed();
+  }
+  void on_warning(std::string_view message) override {
+    std::cerr << "iglic: warning: " << message << '\n';
+  }
+  bool had_bad_record() const { return had_bad_record_; }
+
+ private:
+  io::ResultWriter& writer_;
+  io::OutputSink& sink_;
+  bool keep_going_;
+  bool had_bad_record_{false};
+};
+
+// Where results go: standard output, or a file replaced only when the run completes.
+class Destination {
+ public:
+  explicit Destination(const std::optional<std::string>& path) {
+    if (path && *path != "-") {
+      file_ = std::make_unique<io::AtomicFile>(*path);
+      name_ = *path;
+    }
+  }
+  bool open_failed() const { return file_ && !file_->ok(); }
+  const std::string& open_error() const { return file_->error(); }
+  int fd() const { return file_ ? file_->fd() : STDOUT_FILENO; }
+  const std::string& name() const { return name_; }
+
+  // Finishes after all was written; returns the exit status to end with.
+  int finish(io::OutputSink& sink, bool complete, int status) {
+    sink.flush();
+    if (sink.failed()) {
+      // A closed pipe means the reader has all it wanted (`| head`): stop quietly.
+      if (sink.pipe_closed() && !file_) return status;
+      print_error("cannot write " + name_ + ": " + std::strerror(sink.write_errno()));
+      return kFileError;
+    }
+    if (file_ && complete && !file_->commit()) {
+      print_error(file_->error());
+      return kFileError;
+    }
+    return status;
+  }
+
+ private:
+  std::unique_ptr<io::AtomicFile> file_;
+  std::string name_{"standard output"};
+};
+
+std::optional<double> parse_flag(const std::optional<std::string>& text, std::string_view flag,
+                                 bool angle, int& status) {
+  if (!text) return std::nullopt;
+  const io::ParsedNumber parsed = angle ? io::parse_angle(*text) : io::parse_number(*text);
+  if (parsed.error != io::NumberTextError::none) {
+    print_error(std::string(flag) + ": " + io::describe_number_error(*text, parsed.error, angle));
+    status = kBadInputData;
+    return std::nullopt;
+  }
+  return parsed.value;
+}
+
+int classify_one(const ClassifyOptions& options) {
+  if (!options.psi1 || !options.psi2 || !options.ratio) {
+    print_error(
+        "classify needs --psi1, --psi2 and --ratio (or --input FILE); see iglic classify --help");
+    return kUsageError;
+  }
+  if (options.keep_going) {
+    print_error("--keep-going applies to --input only");
+    return kUsageError;
+  }
+  io::OutputFormat format = io::OutputFormat::text;
+  if (options.format) format = *io::output_format_from_name(*options.format);
+
+  int status = kSuccess;
+  io::GraspInput input;
+  const auto psi1 = parse_flag(options.psi1, "--psi1", true, status);
+  const auto psi2 = parse_flag(options.psi2, "--psi2", true, status);
+  const auto ratio = parse_flag(options.ratio, "--ratio", false, status);
+  input.grasp.tg_ratio = parse_flag(options.tg_ratio, "--tg-ratio", false, status);
+  if (status != kSuccess) return status;
+  input.grasp.psi1 = *psi1;
+  input.grasp.psi2 = *psi2;
+  input.grasp.ratio = *ratio;
+  if (const auto invalid = grasp_configuration_error(input.grasp)) {
+    const std::string flag = invalid->field == "tg_ratio" ? "--tg-ratio"
+                                                          : "--" + std::string(invalid->field);
+    const std::optional<std::string>& text = invalid->field == "psi1"    ? options.psi1
+                                             : invalid->field == "psi2"  ? options.psi2
+                                             : invalid->field == "ratio" ? options.ratio
+                                                                         : options.tg_ratio;
+    print_error(flag + ": " + *text + " " + std::string(invalid->requirement));
+    return kBadInputData;
+  }
+
+  Destination destination(options.output);
+  if (destination.open_failed()) {
+    print_error(destination.open_error());
+    return kFileError;
+  }
+  io::OutputSink sink(destination.fd());
+  const auto writer = io::make_result_writer(format, sink, false);
+  writer->begin();
+  writer->write(input, classify(input.grasp));
+  writer->end();
+  return destination.finish(sink, true, kSuccess);
+}
+
+int classify_stream(const ClassifyOptions& options) {
+  if (options.psi1 || options.psi2 || options.ratio || options.tg_ratio) {
+    print_error("give either --input or --psi1/--psi2/--ratio, not both");
+    return kUsageError;
+  }
+  const std::string& path = *options.input;
+  const bool from_stdin = path == "-";
+  std::optional<io::InputFormat> input_format =
+      options.input_format ? io::input_format_from_name(*options.input_format)
+                           : io::input_format_from_path(path);
+  if (!input_format) {
+    print_error(from_stdin ? "cannot tell the format of standard input: give --input-format "
+                             "csv, jsonl or json"
+                           : "cannot tell the format of " + path +
+                                 " from its extension (.csv, .jsonl, .json): give "
+                                 "--input-format");
+    return kUsageError;
+  }
+  const io::OutputFormat format = options.format ? *io::output_format_from_name(*options.format)
+                                                 : io::output_format_for(*input_format);
+
+  int input_fd = STDIN_FILENO;
+  if (!from_stdin) {
+    input_fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (input_fd < 0) {
+      print_error("cannot read " + path + ": " + std::strerror(errno));
+      return kFileError;
+    }
+  }
+  Destination destination(options.output);
+  if (destination.open_failed()) {
+    print_error(destination.open_error());
+    if (!from_stdin) ::close(input_fd);
+    return kFileError;
+  }
+
+  io::OutputSink sink(destination.fd());
+  // Flush before waiting for input, so a pipeline sees each row as soon as it is done.
+  io::LineReader reader(input_fd, [&sink] { sink.flush(); });
+  const auto writer = io::make_result_writer(format, sink, options.keep_going);
+  ClassifyingVisitor visitor(*writer, sink, options.keep_going);
+  writer->begin();
+  const io::ReadOutcome outcome =
+      io::read_grasps(reader, *input_format, from_stdin ? "<stdin>" : path, visitor);
+  writer->end();
+  if (!from_stdin) ::close(input_fd);
+
+  int status = visitor.had_bad_record() ? kBadInputData : kSuccess;
+  bool complete = !visitor.had_bad_record() || options.keep_going;
+  switch (outcome.kind) {
+    case io::ReadOutcome::Kind::finished:
+    case io::ReadOutcome::Kind::stopped:
+      break;
+    case io::ReadOutcome::Kind::invalid:
+      print_error(outcome.message);
+      status = kBadInputData;
+      complete = false;
+      break;
+    case io::ReadOutcome::Kind::unreadable:
+      print_error(outcome.message);
+      status = kFileError;
+      complete = false;
+      break;
+  }
+  return destination.finish(sink, complete, status);
+}
+
+}  // namespace
+
+CLI::App& add_classify_command(CLI::App& app, ClassifyOptions& options) {
+  CLI::App& command = *app.add_subcommand(
+      "classify", "Say what squeezing does to a grasp: slide, jam, break3, break4, break34 or "
+                  "break3or4");
+  command.add_option("--psi1", options.psi1,
+                     "Finger 1's inward normal angle (region S): radians, 180deg, pi, 7pi/6")
+      ->type_name("ANGLE");
+  command.add_option("--psi2", options.psi2,
+                     "Finger 2's inward normal angle (region S'): radians, -45deg, -pi/4")
+      ->type_name("ANGLE");
+  command.add_option("--ratio", options.ratio, "Moment-arm ratio t2/t3")->type_name("R");
+  command.add_option("--tg-ratio", options.tg_ratio,
+                     "t_g/t3, the weight's moment arm over contact 3's, in (-1, 0); needed for "
+                     "c2*, c1* and to decide break3 against break4")
+      ->type_name("G");
+  command.add_option("-i,--input", options.input,
+                     "Classify every grasp in FILE (CSV, JSON Lines or {\"grasps\": [...]} JSON; "
+                     "- for standard input)")
+      ->type_name("FILE");
+  command.add_option("--input-format", options.input_format,
+                     "Input format when the extension does not tell")
+      ->check(CLI::IsMember({"csv", "jsonl", "json"}))
+      ->type_name("csv|jsonl|json");
+  command.add_option("-f,--format", options.format,
+                     "Output format (default: text for one grasp, the input's format for --input)")
+      ->check(CLI::IsMember({"text", "csv", "jsonl", "json"}))
+      ->type_name("text|csv|jsonl|json");
+  command.add_option("-o,--output", options.output,
+                     "Write to FILE, replacing it only when the run completes (default: "
+                     "standard output)")
+      ->type_name("FILE");
+  command.add_flag("--keep-going", options.keep_going,
+                   "With --input: give a bad record an output row with outcome 'error' and go "
+                   "on (the exit status is still 2)");
+  command.footer(
+      "Examples:\n"
+      "  iglic classify --psi1 pi --psi2 -pi/4 --ratio -0.75 --tg-ratio -0.5\n"
+      "  iglic classify --psi1 210deg --psi2 45deg --ratio 0.7 --format json\n"
+      "  iglic classify --input samples/paper-grasps.csv\n"
+      "  generate-grasps | iglic classify --input - --input-format csv | head\n"
+      "\n"
+      "Exit status: 0 success, 1 usage error, 2 bad input data, 3 a file cannot be read or "
+      "written.");
+  return command;
+}
+
+int run_classify(const ClassifyOptions& options) {
+  return options.input ? classify_stream(options) : classify_one(options);
+}
+
+}  // namespace iglic::cli

@@ -1,0 +1,55 @@
+// iglic: the Initial Grasp Liftability Chart of Trinkle and Paul (1989) on the command line.
+
+#include <csignal>
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "angle_arguments.h"
+#include "classify_command.h"
+#include "exit_status.h"
+#include "io/atomic_file.h"
+
+int main(int argc, char** argv) {
+  // A closed output pipe is reported by write(2) as EPIPE and handled where we write.
+  std::signal(SIGPIPE, SIG_IGN);
+  iglic::io::remove_temporary_files_on_signals();
+
+  try {
+    CLI::App app{
+        "iglic: will a frictionless object squeezed on a support lift, jam or slide, and which "
+        "support contact breaks first? (Trinkle and Paul's Initial Grasp Liftability Chart)"};
+    app.set_version_flag("--version", "iglic " IGLIC_VERSION);
+    app.require_subcommand(1);
+    app.footer(
+        "Examples:\n"
+        "  iglic classify --psi1 pi --psi2 -pi/4 --ratio -0.75 --tg-ratio -0.5\n"
+        "  iglic classify --input samples/paper-grasps.csv\n"
+        "\n"
+        "Exit status: 0 success, 1 usage error, 2 bad input data, 3 a file cannot be read or "
+        "written.");
+
+    iglic::cli::ClassifyOptions classify_options;
+    CLI::App& classify = iglic::cli::add_classify_command(app, classify_options);
+
+    std::vector<std::string> arguments = iglic::cli::join_negative_values(
+        argc, argv, {"--psi1", "--psi2", "--ratio", "--tg-ratio"});
+    // CLI11 takes the arguments in reverse order, without the program name.
+    std::vector<std::string> reversed(arguments.rbegin(), arguments.rend() - 1);
+    try {
+      app.parse(reversed);
+    } catch (const CLI::ParseError& error) {
+      const int code = app.exit(error);
+      return code == 0 ? iglic::cli::kSuccess : iglic::cli::kUsageError;
+    }
+    if (classify.parsed()) return iglic::cli::run_classify(classify_options);
+    return iglic::cli::kUsageError;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "iglic: out of memory\n";
+    return iglic::cli::kInternalError;
+  } catch (const std::exception& error) {
+    std::cerr << "iglic: internal error: " << error.what() << " (please report this)\n";
+    return iglic::cli::kInternalError;
+  }
+}

@@ -1,0 +1,108 @@
+#pragma once
+// The two-finger liftability model of J. C. Trinkle and R. P. Paul, "The Initial Grasp
+// Liftability Chart", IEEE Trans. Robotics and Automation, 1989, with the corrected
+// equations of shared/paper/NOTES.md (equation numbers below are the note's).
+//
+// A frictionless rigid planar object rests on a horizontal support at contact 3 (left) and
+// contact 4 (right); finger 1 pushes along n1 = (cos psi1, sin psi1), finger 2 along
+// n2 = (cos psi2, sin psi2). Moment arms are taken about the summing point q, where finger
+// 1's line of action meets the vertical through contact 4, so t1 = t4 = 0 and t3 < 0.
+// Quasi-static equilibrium W c = -w (1) with c >= 0 (2) has the one-parameter solution
+//   c = [0, 0, c30, c40] + c2 [n21, 1, n23, n24]                                (3)
+//   c30 = -rho_g mg,  c40 = (1 + rho_g) mg,  rho_g = t_g / t3 in (-1, 0)      (4), (7)
+//   n21 = -cos psi2 / cos psi1,  n23 = -t2/t3                                  (5)
+//   n24 = t2/t3 + sin(psi1 - psi2) / cos psi1                                  (6)
+// Squeezing raises c2 from 0; a support contact breaks when its force reaches 0 (8).
+// The outcome depends only on psi1, psi2 and the moment-arm ratio t2/t3, and, where both
+// support contacts could break, on rho_g.
+
+#include <optional>
+#include <string_view>
+
+namespace iglic {
+
+/// What squeezing does to the object: the answer the chart gives.
+enum class Outcome {
+  slide,      ///< P outside the chart: no squeeze balances the fingers along the support.
+  jam,        ///< n23 >= 0 and n24 >= 0: squeezing presses the object onto the support.
+  break3,     ///< Contact 3 (left) breaks; the object rolls clockwise about contact 4.
+  break4,     ///< Contact 4 (right) breaks; the object rolls counter-clockwise about 3.
+  break34,    ///< Both break at once: in B3 and B4 with equal liftoff forces.
+  break3or4,  ///< In B3 and B4, but tg_ratio is unknown, so which breaks first is too.
+};
+
+/// The outcome's name as iglic prints it everywhere (`slide`, `jam`, `break3`, ...).
+std::string_view outcome_name(Outcome outcome);
+
+/// True for the outcomes in which a support contact breaks (the object lifts).
+constexpr bool lifts(Outcome outcome) {
+  return outcome == Outcome::break3 || outcome == Outcome::break4 ||
+         outcome == Outcome::break34 || outcome == Outcome::break3or4;
+}
+
+/// A two-finger initial grasp in the paper's grasp-configuration space.
+struct GraspConfiguration {
+  double psi1{};   ///< Finger 1's inward normal direction, radians (any real value).
+  double psi2{};   ///< Finger 2's inward normal direction, radians (any real value).
+  double ratio{};  ///< Moment-arm ratio t2/t3 (dimensionless).
+  /// t_g/t3, the weight's moment arm over contact 3's (dimensionless, in (-1, 0)); only
+  /// needed to size the liftoff force and to decide break3 against break4.
+  std::optional<double> tg_ratio{};
+};
+
+/// Everything the model says about one grasp.
+struct LiftabilityResult {
+  Outcome outcome{Outcome::slide};
+  double psi1{};  ///< psi1 reduced to [0, 2pi), radians.
+  double psi2{};  ///< psi2 reduced to (-pi, pi], radians.
+  /// Null-space coefficients of Eq. (3), (5), (6): c1, c3, c4 change by n21, n23, n24 per
+  /// unit of c2. n21 and n24 are unknown (empty) where cos psi1 is zero.
+  std::optional<double> n21{};
+  double n23{};
+  std::optional<double> n24{};
+  bool in_b3{};  ///< Contact 3 can break (12): inside the chart and n23 < 0.
+  bool in_b4{};  ///< Contact 4 can break (14): inside the chart and n24 < 0.
+  /// psi1 of the curve C (15) for this ratio at this psi2, radians; empty outside S'.
+  std::optional<double> curve_psi1{};
+  /// The finger-2 force at which contact 3's force (contact 4's) reaches zero, Eq. (8), in
+  /// units of mg; only where that contact can break and tg_ratio is known.
+  std::optional<double> c2_breaking_3{};
+  std::optional<double> c2_breaking_4{};
+  /// Finger forces at which liftoff begins (8), in units of mg: the smaller of the two
+  /// above and finger 1's force then. Only for lifting outcomes with a known tg_ratio.
+  std::optional<double> c2_star{};
+  std::optional<double> c1_star{};
+};
+
+/// Why a grasp configuration is outside the model: the offending field's name
+/// (`psi1`, `psi2`, `ratio`, `tg_ratio`) and the requirement it breaks.
+struct GraspConfigurationError {
+  std::string_view field{};
+  std::string_view requirement{};
+};
+
+/// Empty when the model accepts `grasp`: every value finite, and tg_ratio, if given,
+/// strictly inside (-1, 0), the weight passing between the support contacts (7).
+std::optional<GraspConfigurationError> grasp_configuration_error(
+    const GraspConfiguration& grasp);
+
+/// Classifies a grasp by the closed forms (3)-(8), (12)-(15), deciding boundaries with the
+/// tolerance policy of core/tolerance.h.
+/// Precondition: grasp_configuration_error(grasp) is empty.
+LiftabilityResult classify(const GraspConfiguration& grasp);
+
+/// psi1 of the curve C for moment-arm ratio r at psi2 (15): pi + atan((sin psi2 - r) /
+/// cos psi2), in (pi/2, 3pi/2). P = (psi2, psi1) inside the chart lies in B4 iff it is
+/// below C. Precondition: cos psi2 > 0 (psi2 in (-pi/2, pi/2)).
+double curve_psi1(double psi2, double ratio);
+
+/// The limit of curve_psi1 as psi2 approaches +pi/2 (at_right_edge) or -pi/2: 3pi/2, pi/2,
+/// or pi where the numerator of (15) tends to zero too (r = 1 at the right, r = -1 at the
+/// left).
+double curve_psi1_at_edge(double ratio, bool at_right_edge);
+
+/// True where (psi1, psi2) is inside the chart: psi1 in region S (10) and psi2 in region
+/// S' (11), decided with the boundary tolerance. Any real angles.
+bool inside_chart(double psi1, double psi2);
+
+}  // namespace iglic

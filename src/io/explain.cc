@@ -1,0 +1,115 @@
+#include "io/explain.h"
+
+#include "core/tolerance.h"
+#include "io/number_text.h"
+
+namespace iglic::io {
+namespace {
+
+// Numbers for people: seven significant digits, one more than the paper's tables.
+std::string number(double value) {
+  std::string text;
+  append_rounded_number(text, value, 7);
+  return text;
+}
+
+std::string optional_number(const std::optional<double>& value) {
+  return value ? number(*value) : std::string("undefined");
+}
+
+}  // namespace
+
+std::string explain_classification(const GraspInput& input, const LiftabilityResult& result) {
+  const GraspConfiguration& grasp = input.grasp;
+  const double ratio = grasp.ratio;
+  std::string text;
+  text += "grasp";
+  if (input.name) text += " " + *input.name;
+  text += ": psi1 = " + number(result.psi1) + ", psi2 = " + number(result.psi2) +
+          " rad, t2/t3 = " + number(ratio);
+  text += grasp.tg_ratio ? ", t_g/t3 = " + number(*grasp.tg_ratio) : ", t_g/t3 not given";
+  text += "\n";
+
+  // Step 1.
+  text += "1. Curve C for t2/t3 = " + number(ratio) +
+          ": psi1 = pi + atan((sin psi2 - t2/t3) / cos psi2)";
+  if (result.curve_psi1) {
+    text += "; at psi2 = " + number(result.psi2) + " it is at psi1 = " +
+            number(*result.curve_psi1) + ".\n";
+  } else {
+    text += "; it is not defined at psi2 = " + number(result.psi2) +
+            ", outside region S'.\n";
+  }
+
+  // Step 2.
+  text += "2. n23 = -t2/t3 = " + number(result.n23) + ": ";
+  if (sign_with_tolerance(result.n23, 1.0) < 0) {
+    text += "t2/t3 > 0, so C lies below the diagonal and contact 3 (left) can break wherever "
+            "P is on the chart (B3).\n";
+  } else {
+    text += "t2/t3 is not positive, so C does not lie below the diagonal and contact 3 (left) "
+            "cannot break (not in B3).\n";
+  }
+
+  // Steps 3 and 4.
+  text += "3. P = (psi2, psi1) = (" + number(result.psi2) + ", " + number(result.psi1) + ").\n";
+  if (result.outcome == Outcome::slide) {
+    text += "4. P lies outside the chart (it needs psi1 in (pi/2, 3pi/2) and psi2 in (-pi/2, "
+            "pi/2)): the fingers cannot balance each other along the support, so squeezing "
+            "slides the object away.\n";
+    text += "outcome: slide\n";
+    return text;
+  }
+  text += "4. P lies inside the chart: the fingers balance each other along the support "
+          "(n21 = -cos psi2 / cos psi1 = " + optional_number(result.n21) + ").\n";
+
+  // Step 5.
+  text += "5. n24 = t2/t3 + sin(psi1 - psi2) / cos psi1 = " + optional_number(result.n24) + ": ";
+  if (result.in_b4) {
+    text += "P lies below C, so contact 4 (right) can break (in B4).\n";
+  } else {
+    text += "P does not lie below C, so contact 4 (right) cannot break (not in B4).\n";
+  }
+
+  // Steps 6 and 7.
+  switch (result.outcome) {
+    case Outcome::jam:
+      text += "6-7. Neither support contact can break: squeezing presses the object onto the "
+              "support and jams the fingers.\n";
+      break;
+    case Outcome::break3:
+    case Outcome::break4:
+    case Outcome::break34:
+      if (result.in_b3 && result.in_b4) {
+        text += "6. P lies below C, which lies below the diagonal: in B3 and B4; the contact "
+                "needing the smaller squeeze breaks (Eq. 8): contact 3 at c2 = " +
+                optional_number(result.c2_breaking_3) + " mg, contact 4 at c2 = " +
+                optional_number(result.c2_breaking_4) + " mg.\n";
+      }
+      if (result.outcome == Outcome::break3) {
+        text += "7. Contact 3 (left) breaks: the object rolls clockwise about contact 4.\n";
+      } else if (result.outcome == Outcome::break4) {
+        text += "7. Contact 4 (right) breaks: the object rolls counter-clockwise about "
+                "contact 3.\n";
+      } else {
+        text += "7. Both support contacts break at once: the object lifts off the support.\n";
+      }
+      break;
+    case Outcome::break3or4:
+      text += "6. P lies below C, which lies below the diagonal: in B3 and B4. Which contact "
+              "breaks first depends on t_g/t3 (Eq. 8), which was not given (--tg-ratio).\n";
+      break;
+    case Outcome::slide:
+      break;
+  }
+  if (result.c2_star && result.c1_star) {
+    text += "liftoff begins at c2* = " + number(*result.c2_star) + " mg, c1* = " +
+            number(*result.c1_star) + " mg.\n";
+  }
+  text += "outcome: ";
+  text += outcome_name(result.outcome);
+  text += "\n";
+  return text;
+}
+
+}  // namespace iglic::io

@@ -1,0 +1,757 @@
+#include "io/grasp_reader.h"
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <iterator>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "io/number_text.h"
+#include "io/text_quote.h"
+
+namespace iglic::io {
+namespace {
+
+// The columns and keys of a grasp record, in the order classify writes them.
+enum class Field { name, psi1, psi2, ratio, tg_ratio };
+constexpr std::array<std::pair<std::string_view, Field>, 5> kFields = {{
+    {"name", Field::name},
+    {"psi1", Field::psi1},
+    {"psi2", Field::psi2},
+    {"ratio", Field::ratio},
+    {"tg_ratio", Field::tg_ratio},
+}};
+
+// Columns and keys that classify writes besides the grasp's own. Reading classify's output
+// back (to plot it, say) ignores them without a warning.
+constexpr std::array<std::string_view, 7> kResultFields = {
+    "outcome", "n21", "n23", "n24", "c2_star", "c1_star", "error"};
+
+std::optional<Field> field_named(std::string_view name) {
+  for (const auto& [field_name, field] : kFields) {
+    if (field_name == name) return field;
+  }
+  return std::nullopt;
+}
+
+bool is_result_field(std::string_view name) {
+  for (const std::string_view result_field : kResultFields) {
+    if (result_field == name) return true;
+  }
+  return false;
+}
+
+// Accumulates one record's fields, whichever format they come from, and checks them as a
+// whole at the end.
+class RecordBuilder {
+ public:
+  void clear() {
+    *this = RecordBuilder{};
+  }
+  bool failed() const { return !error_.empty(); }
+  void fail(std::string message) {
+    if (error_.empty()) error_ = std::move(message);
+  }
+  void set_name(std::string name) { input_.name = std::move(name); }
+
+  // Stores a field given as text (a CSV cell or a JSON string). `where` names it.
+  void set_text(Field field, std::string_view text, const std::string& where) {
+    const bool angle = field == Field::psi1 || field == Field::psi2;
+    const ParsedNumber parsed = angle ? parse_angle(text) : parse_number(text);
+    if (parsed.error != NumberTextError::none) {
+      fail(where + ": " + describe_number_error(text, parsed.error, angle));
+      return;
+    }
+    set_number(field, parsed.value, text, where);
+  }
+
+  // Stores a numeric field; `text` is how it was written, for messages.
+  void set_number(Field field, double value, std::string_view text, const std::string& where) {
+    if (!std::isfinite(value)) {
+      fail(where + ": " + describe_number_error(text, NumberTextError::out_of_range, false));
+      return;
+    }
+    texts_[static_cast<std::size_t>(field)] = std::string(text);
+    wheres_[static_cast<std::size_t>(field)] = where;
+    switch (field) {
+      case Field::psi1: input_.grasp.psi1 = value; break;
+      case Field::psi2: input_.grasp.psi2 = value; break;
+      case Field::ratio: input_.grasp.ratio = value; break;
+      case Field::tg_ratio: input_.grasp.tg_ratio = value; break;
+      case Field::name: break;
+    }
+    present_[static_cast<std::size_t>(field)] = true;
+  }
+
+  // The finished record, or its error. `where_missing` names the record for a missing field.
+  bool finish(const std::string& where_missing, GraspInput& input, RecordError& error) {
+    for (const Field required : {Field::psi1, Field::psi2, Field::ratio}) {
+      if (!failed() && !present_[static_cast<std::size_t>(required)]) {
+        fail(where_missing + ": missing " + std::string(kFields[static_cast<std::size_t>(
+                                                required)].first));
+      }
+    }
+    if (!failed()) {
+      if (const auto invalid = grasp_configuration_error(input_.grasp)) {
+        const auto index = static_cast<std::size_t>(*field_named(invalid->field));
+        fail(wheres_[index] + ": " + texts_[index] + " " + std::string(invalid->requirement));
+      }
+    }
+    if (failed()) {
+      error.message = error_;
+      error.name = input_.name;
+      return false;
+    }
+    input = input_;
+    return true;
+  }
+
+ private:
+  GraspInput input_{};
+  std::array<bool, kFields.size()> present_{};
+  std::array<std::string, kFields.size()> texts_{};
+  std::array<std::string, kFields.size()> wheres_{};
+  std::string error_{};
+};
+
+std::string place(std::string_view source_name, std::size_t line) {
+  return std::string(source_name) + ":" + std::to_string(line);
+}
+
+// ---- CSV -------------------------------------------------------------------------------
+
+// Splits a CSV line into cells, with RFC 4180 quoting inside one line. Unquoted cells are
+// views of `line`; quoted ones are unescaped into `storage`, reserved up front so that the
+// views into it stay valid. Returns false on an unterminated or misplaced quote.
+bool split_csv_line(std::string_view line, std::vector<std::string_view>& cells,
+                    std::string& storage) {
+  cells.clear();
+  storage.clear();
+  storage.reserve(line.size());
+  std::size_t i = 0;
+  while (true) {
+    if (i < line.size() && line[i] == '"') {
+      const std::size_t start = storage.size();
+      ++i;
+      while (true) {
+        if (i >= line.size()) return false;
+        if (line[i] == '"') {
+          if (i + 1 < line.size() && line[i + 1] == '"') {
+            storage += '"';
+            i += 2;
+            continue;
+          }
+          ++i;
+          break;
+        }
+        storage += line[i++];
+      }
+      cells.emplace_back(storage.data() + start, storage.size() - start);
+      if (i < line.size() && line[i] != ',') return false;
+    } else {
+      const std::size_t comma = line.find(',', i);
+      const std::size_t stop = comma == std::string_view::npos ? line.size() : comma;
+      const std::string_view cell = line.substr(i, stop - i);
+      if (cell.find('"') != std::string_view::npos) return false;
+      cells.push_back(cell);
+      i = stop;
+    }
+    if (i >= line.size()) return true;
+    ++i;  // past the comma
+  }
+}
+
+bool is_blank(std::string_view line) {
+  return line.find_first_not_of(" \t") == std::string_view::npos;
+}
+
+std::string_view trim_cell(std::string_view cell) {
+  const std::size_t first = cell.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  const std::size_t last = cell.find_last_not_of(" \t");
+  return cell.substr(first, last - first + 1);
+}
+
+ReadOutcome read_csv(LineReader& reader, std::string_view source_name,
+                     GraspVisitor& visitor) {
+  std::vector<std::string_view> cells;
+  std::string storage;
+  std::string_view line;
+
+  const auto read_failure = [&](LineReader::Status status) {
+    if (status == LineReader::Status::too_long) {
+      return ReadOutcome{ReadOutcome::Kind::invalid,
+                         place(source_name, reader.line_number()) + ": line longer than " +
+                             std::to_string(kLongestLine) + " bytes"};
+    }
+    return ReadOutcome{ReadOutcome::Kind::unreadable,
+                       std::string(source_name) + ": cannot read: " +
+                           std::strerror(reader.read_errno())};
+  };
+
+  // The header: the first line that is not blank.
+  LineReader::Status status;
+  while ((status = reader.next_line(line)) == LineReader::Status::line && is_blank(line)) {
+  }
+  if (status == LineReader::Status::end) {
+    return {ReadOutcome::Kind::invalid,
+            std::string(source_name) +
+                ": empty input: expected a header row naming the columns psi1, psi2, ratio "
+                "(and optionally tg_ratio, name)"};
+  }
+  if (status != LineReader::Status::line) return read_failure(status);
+  const std::string header_place = place(source_name, reader.line_number());
+  if (!split_csv_line(line, cells, storage)) {
+    return {ReadOutcome::Kind::invalid, header_place + ": header row has a misplaced quote"};
+  }
+  constexpr std::size_t kIgnored = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> column_field(cells.size(), kIgnored);
+  std::array<std::size_t, kFields.size()> field_column;
+  field_column.fill(kIgnored);
+  std::vector<std::string> column_names;
+  for (std::size_t column = 0; column < cells.size(); ++column) {
+    const std::string_view name = trim_cell(cells[column]);
+    column_names.emplace_back(name);
+    const std::optional<Field> field = field_named(name);
+    if (!field) {
+      if (!is_result_field(name)) {
+        visitor.on_warning(header_place + ": ignoring unknown column " +
+                           quote_for_message(name) +
+                           " (known: name, psi1, psi2, ratio, tg_ratio)");
+      }
+      continue;
+    }
+    const auto index = static_cast<std::size_t>(*field);
+    if (field_column[index] != kIgnored) {
+      return {ReadOutcome::Kind::invalid,
+              header_place + ": column " + std::string(name) + " appears twice (columns " +
+                  std::to_string(field_column[index] + 1) + " and " +
+                  std::to_string(column + 1) + ")"};
+    }
+    field_column[index] = column;
+    column_field[column] = index;
+  }
+  for (const Field required : {Field::psi1, Field::psi2, Field::ratio}) {
+    if (field_column[static_cast<std::size_t>(required)] == kIgnored) {
+      return {ReadOutcome::Kind::invalid,
+              header_place + ": header lacks the column " +
+                  std::string(kFields[static_cast<std::size_t>(required)].first) +
+                  " (required: psi1, psi2, ratio; optional: tg_ratio, name)"};
+    }
+  }
+
+  RecordBuilder record;
+  GraspInput input;
+  RecordError error;
+  while ((status = reader.next_line(line)) == LineReader::Status::line) {
+    if (is_blank(line)) continue;
+    const std::string row_place = place(source_name, reader.line_number());
+    record.clear();
+    if (!split_csv_line(line, cells, storage)) {
+      record.fail(row_place + ": misplaced or unterminated quote");
+    } else if (cells.size() != column_field.size()) {
+      record.fail(row_place + ": " + std::to_string(cells.size()) + " cells, but the header has " +
+                  std::to_string(column_field.size()) + " columns");
+    } else {
+      if (const std::size_t column = field_column[static_cast<std::size_t>(Field::name)];
+          column != kIgnored && !trim_cell(cells[column]).empty()) {
+        const std::string_view name = trim_cell(cells[column]);
+        if (is_valid_utf8(name)) {
+          record.set_name(std::string(name));
+        } else {
+          record.fail(row_place + ": column name: " + quote_for_message(name) +
+                      " is not valid UTF-8");
+        }
+      }
+      for (std::size_t column = 0; column < cells.size(); ++column) {
+        const std::size_t index = column_field[column];
+        if (index == kIgnored || index == static_cast<std::size_t>(Field::name)) continue;
+        const auto field = static_cast<Field>(index);
+        const std::string_view cell = trim_cell(cells[column]);
+        // An empty tg_ratio cell means "not known"; a required column must have a value.
+        if (cell.empty() && field == Field::tg_ratio) continue;
+        const std::string where = row_place + ": column " + column_names[column];
+        if (cell.empty()) {
+          record.fail(where + ": empty cell");
+          continue;
+        }
+        record.set_text(field, cell, where);
+      }
+    }
+    const bool keep_reading = record.finish(row_place, input, error)
+                                  ? visitor.on_grasp(input)
+                                  : visitor.on_record_error(error);
+    if (!keep_reading) return {ReadOutcome::Kind::stopped, {}};
+  }
+  if (status != LineReader::Status::end) return read_failure(status);
+  return {};
+}
+
+// ---- JSON ------------------------------------------------------------------------------
+
+using Json = nlohmann::json;
+
+// Reads grasp records from JSON events. In document mode the events are those of one
+// {"grasps": [...], "title": ..., "ratios": [...], "units": ...} document; in line mode, of
+// one JSON Lines record, itself a grasp object.
+class GraspSaxHandler : public nlohmann::json_sax<Json> {
+ public:
+  enum class Mode { document, line };
+
+  GraspSaxHandler(Mode mode, GraspVisitor& visitor, std::function<std::string()> where)
+      : mode_(mode), visitor_(visitor), where_(std::move(where)) {}
+
+  // For line mode: prepares for the next line.
+  void start_line() {
+    state_ = State::expect_record;
+    depth_to_skip_ = 0;
+  }
+
+  bool stopped_by_visitor() const { return stopped_by_visitor_; }
+  const std::string& invalid_message() const { return invalid_message_; }
+  bool saw_grasps() const { return saw_grasps_; }
+  ChartSettings& settings() { return settings_; }
+
+  bool null() override { return on_scalar(Scalar{Scalar::Kind::null}); }
+  bool boolean(bool) override { return on_scalar(Scalar{Scalar::Kind::boolean}); }
+  bool number_integer(number_integer_t value) override {
+    return on_scalar(Scalar{Scalar::Kind::number, static_cast<double>(value),
+                            std::to_string(value)});
+  }
+  bool number_unsigned(number_unsigned_t value) override {
+    return on_scalar(Scalar{Scalar::Kind::number, static_cast<double>(value),
+                            std::to_string(value)});
+  }
+  bool number_float(number_float_t value, const string_t& text) override {
+    return on_scalar(Scalar{Scalar::Kind::number, value, text});
+  }
+  bool string(string_t& value) override {
+    return on_scalar(Scalar{Scalar::Kind::string, 0.0, value});
+  }
+  bool binary(binary_t&) override { return on_scalar(Scalar{Scalar::Kind::other}); }
+
+  bool start_object(std::size_t) override {
+    if (skipping()) return ++depth_to_skip_, true;
+    switch (state_) {
+      case State::expect_document:
+        state_ = State::in_document;
+        return true;
+      case State::skip_value:
+        state_ = State::in_document;
+        depth_to_skip_ = 1;
+        return true;
+      case State::in_grasps:
+      case State::expect_record:
+        record_.clear();
+        seen_keys_.clear();
+        record_place_ = where_();
+        state_ = State::in_record;
+        return true;
+      case State::record_value:
+        record_.fail(where_() + ": " + record_path() + key_ +
+                     " must be a number or a string, not an object");
+        state_ = State::in_record;
+        depth_to_skip_ = 1;
+        return true;
+      case State::document_value:
+        if (key_ == "grasps") return invalid("$.grasps must be an array of grasp objects");
+        return invalid_setting("an object");
+      case State::in_ratios:
+        return invalid("$.ratios must be an array of numbers");
+      default:
+        return invalid("unexpected object");
+    }
+  }
+
+  bool end_object() override {
+    if (skipping()) return --depth_to_skip_, true;
+    if (state_ == State::in_document) {
+      state_ = State::finished;
+      return true;
+    }
+    // The end of a grasp record.
+    GraspInput input;
+    RecordError error;
+    const bool good = record_.finish(record_place_ + ": " + record_path_without_dot(), input,
+                                     error);
+    ++record_index_;
+    state_ = mode_ == Mode::document ? State::in_grasps : State::finished;
+    const bool keep_reading = good ? visitor_.on_grasp(input) : visitor_.on_record_error(error);
+    if (!keep_reading) stopped_by_visitor_ = true;
+    return keep_reading;
+  }
+
+  bool start_array(std::size_t) override {
+    if (skipping()) return ++depth_to_skip_, true;
+    switch (state_) {
+      case State::skip_value:
+        state_ = State::in_document;
+        depth_to_skip_ = 1;
+        return true;
+      case State::document_value:
+        if (key_ == "grasps") {
+          saw_grasps_ = true;
+          state_ = State::in_grasps;
+          return true;
+        }
+        if (key_ == "ratios") {
+          settings_.ratios.emplace();
+          state_ = State::in_ratios;
+          return true;
+        }
+        return invalid_setting("an array");
+      case State::record_value:
+        record_.fail(where_() + ": " + record_path() + key_ +
+                     " must be a number or a string, not an array");
+        state_ = State::in_record;
+        depth_to_skip_ = 1;
+        return true;
+      case State::expect_document:
+        return invalid("expected a JSON object {\"grasps\": [...]}, found an array");
+      case State::expect_record:
+        return invalid("expected a grasp object {\"psi1\": ..., \"psi2\": ..., \"ratio\": ...}, "
+                       "found an array");
+      case State::in_grasps:
+        return skip_bad_grasp("an array");
+      case State::in_ratios:
+        return invalid("$.ratios must be an array of numbers");
+      default:
+        return invalid("unexpected array");
+    }
+  }
+
+  bool end_array() override {
+    if (skipping()) return --depth_to_skip_, true;
+    state_ = State::in_document;
+    return true;
+  }
+
+  bool key(string_t& key) override {
+    if (skipping()) return true;
+    if (state_ == State::in_document) {
+      key_ = key;
+      if (key_ != "grasps" && key_ != "title" && key_ != "ratios" && key_ != "units") {
+        warn_once("$." + key_, "ignoring unknown key $." + key_ +
+                                   " (known: grasps, title, ratios, units)");
+        depth_to_skip_ = 0;
+        state_ = State::skip_value;
+        return true;
+      }
+      if (!seen_document_keys_.insert(key_).second) return invalid("$." + key_ + " appears twice");
+      state_ = State::document_value;
+      return true;
+    }
+    // A key of a grasp record.
+    key_ = key;
+    state_ = State::record_value;
+    if (!seen_keys_.insert(key_).second) {
+      record_.fail(where_() + ": " + record_path() + key_ + " appears twice");
+    }
+    return true;
+  }
+
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& exception) override {
+    // nlohmann's text reads "[json.exception.parse_error.101] parse error at line 3,
+    // column 7: syntax error ..."; keep the part after the position, ours comes first.
+    std::string_view text = exception.what();
+    if (const std::size_t colon = text.find(": "); colon != std::string_view::npos) {
+      text.remove_prefix(colon + 2);
+    }
+    // In a JSON Lines record the parser's byte position is the column.
+    invalid_message_ = where_();
+    if (mode_ == Mode::line) invalid_message_.append(":").append(std::to_string(position));
+    invalid_message_.append(": invalid JSON: ").append(text);
+    return false;
+  }
+
+ private:
+  enum class State {
+    expect_document, in_document, document_value, skip_value, in_grasps, in_ratios,
+    expect_record, in_record, record_value, finished,
+  };
+  struct Scalar {
+    enum class Kind { null, boolean, number, string, other };
+    Kind kind;
+    double number{};
+    std::string text{};
+  };
+
+  bool skipping() const { return depth_to_skip_ > 0; }
+
+  bool invalid(const std::string& message) {
+    invalid_message_ = where_() + ": " + message;
+    return false;
+  }
+
+  bool invalid_setting(std::string_view found) {
+    if (key_ == "title") return invalid("$.title must be a string, not " + std::string(found));
+    if (key_ == "units") {
+      return invalid("$.units must be \"rad\" or \"deg\", not " + std::string(found));
+    }
+    return invalid("$.ratios must be an array of numbers, not " + std::string(found));
+  }
+
+  void warn_once(const std::string& what, const std::string& message) {
+    if (warned_.insert(what).second) visitor_.on_warning(where_() + ": " + message);
+  }
+
+  // "$.grasps[3]." in a document, "$." in a JSON Lines record.
+  std::string record_path() const {
+    if (mode_ == Mode::line) return "$.";
+    return "$.grasps[" + std::to_string(record_index_) + "].";
+  }
+  std::string record_path_without_dot() const {
+    std::string path = record_path();
+    path.pop_back();
+    return path;
+  }
+
+  bool skip_bad_grasp(std::string_view found) {
+    RecordError error;
+    error.message = where_() + ": " + record_path_without_dot() + " must be a grasp object, not " +
+                    std::string(found);
+    ++record_index_;
+    if (found == "an array") depth_to_skip_ = 1;
+    const bool keep_reading = visitor_.on_record_error(error);
+    if (!keep_reading) stopped_by_visitor_ = true;
+    return keep_reading;
+  }
+
+  bool on_scalar(const Scalar& scalar) {
+    if (skipping()) return true;
+    switch (state_) {
+      case State::skip_value:
+        state_ = State::in_document;
+        return true;
+      case State::document_value:
+        return on_setting(scalar);
+      case State::in_ratios:
+        if (scalar.kind != Scalar::Kind::number || !std::isfinite(scalar.number)) {
+          return invalid("$.ratios[" + std::to_string(settings_.ratios->size()) +
+                         "] must be a finite number");
+        }
+        settings_.ratios->push_back(scalar.number);
+        return true;
+      case State::in_grasps:
+        return skip_bad_grasp(scalar.kind == Scalar::Kind::string ? "a string"
+                              : scalar.kind == Scalar::Kind::number ? "a number"
+                                                                    : "a literal");
+      case State::record_value:
+        state_ = State::in_record;
+        on_record_value(scalar);
+        return true;
+      case State::expect_document:
+        return invalid("expected a JSON object {\"grasps\": [...]}");
+      case State::expect_record:
+        return invalid(
+            "expected a grasp object {\"psi1\": ..., \"psi2\": ..., \"ratio\": ...}");
+      default:
+        return invalid("unexpected value");
+    }
+  }
+
+  bool on_setting(const Scalar& scalar) {
+    state_ = State::in_document;
+    if (key_ == "grasps") return invalid("$.grasps must be an array of grasp objects");
+    if (key_ == "ratios") return invalid_setting("a single value");
+    if (scalar.kind != Scalar::Kind::string) {
+      if (key_ == "title" && scalar.kind == Scalar::Kind::null) return true;
+      return invalid_setting("a number or literal");
+    }
+    if (key_ == "title") {
+      settings_.title = scalar.text;
+      return true;
+    }
+    if (scalar.text == "rad" || scalar.text == "deg") {
+      settings_.degrees = scalar.text == "deg";
+      return true;
+    }
+    return invalid("$.units must be \"rad\" or \"deg\", not " + quote_for_message(scalar.text));
+  }
+
+  void on_record_value(const Scalar& scalar) {
+    const std::string where = where_() + ": " + record_path() + key_;
+    const std::optional<Field> field = field_named(key_);
+    if (!field) {
+      if (!is_result_field(key_)) {
+        warn_once(key_, "ignoring unknown key " + quote_for_message(key_) +
+                            " in grasp records (known: name, psi1, psi2, ratio, tg_ratio)");
+      }
+      return;
+    }
+    if (scalar.kind == Scalar::Kind::null && (*field == Field::name || *field == Field::tg_ratio)) {
+      return;  // optional, and not known
+    }
+    if (*field == Field::name) {
+      if (scalar.kind == Scalar::Kind::string) {
+        record_.set_name(scalar.text);
+      } else {
+        record_.fail(where + " must be a string");
+      }
+      return;
+    }
+    if (scalar.kind == Scalar::Kind::number) {
+      record_.set_number(*field, scalar.number, scalar.text, where);
+    } else if (scalar.kind == Scalar::Kind::string &&
+               (*field == Field::psi1 || *field == Field::psi2)) {
+      record_.set_text(*field, scalar.text, where);
+    } else {
+      record_.fail(where + (*field == Field::psi1 || *field == Field::psi2
+                                ? " must be a number (radians) or an angle string"
+                                : " must be a number"));
+    }
+  }
+
+  Mode mode_;
+  GraspVisitor& visitor_;
+  std::function<std::string()> where_;
+  State state_{State::expect_document};
+  int depth_to_skip_{0};
+  std::string key_{};
+  RecordBuilder record_{};
+  std::set<std::string> seen_keys_{};
+  std::set<std::string> seen_document_keys_{};
+  std::set<std::string> warned_{};
+  std::string record_place_{};
+  std::size_t record_index_{0};
+  bool stopped_by_visitor_{false};
+  bool saw_grasps_{false};
+  std::string invalid_message_{};
+  ChartSettings settings_{};
+};
+
+// A single-pass iterator over a LineReader's bytes, so that nlohmann's parser reads the
+// input as it goes instead of from a string holding all of it.
+class ByteIterator {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+
+  ByteIterator() = default;
+  explicit ByteIterator(LineReader& reader) : reader_(&reader) { ++*this; }
+  reference operator*() const { return current_; }
+  ByteIterator& operator++() {
+    const int byte = reader_->next_byte();
+    if (byte < 0) {
+      reader_ = nullptr;
+    } else {
+      current_ = static_cast<char>(byte);
+    }
+    return *this;
+  }
+  ByteIterator operator++(int) {
+    ByteIterator before = *this;
+    ++*this;
+    return before;
+  }
+  // Only "at the end or not" is ever compared.
+  bool operator==(const ByteIterator& other) const {
+    return (reader_ == nullptr) == (other.reader_ == nullptr);
+  }
+
+ private:
+  LineReader* reader_{nullptr};
+  char current_{};
+};
+
+ReadOutcome read_json_document(LineReader& reader, std::string_view source_name,
+                               GraspVisitor& visitor) {
+  const auto where = [&reader, source_name] {
+    return std::string(source_name) + ":" + std::to_string(reader.line_number()) + ":" +
+           std::to_string(reader.column());
+  };
+  GraspSaxHandler handler(GraspSaxHandler::Mode::document, visitor, where);
+  const bool complete = Json::sax_parse(ByteIterator(reader), ByteIterator(), &handler);
+  ReadOutcome outcome;
+  if (reader.read_errno() != 0) {
+    return {ReadOutcome::Kind::unreadable,
+            std::string(source_name) + ": cannot read: " + std::strerror(reader.read_errno())};
+  }
+  if (handler.stopped_by_visitor()) return {ReadOutcome::Kind::stopped, {}};
+  if (!complete) return {ReadOutcome::Kind::invalid, handler.invalid_message()};
+  if (!handler.saw_grasps()) {
+    return {ReadOutcome::Kind::invalid,
+            std::string(source_name) + ": $ has no \"grasps\" array (write {\"grasps\": []} "
+                                       "for none)"};
+  }
+  outcome.settings = std::move(handler.settings());
+  return outcome;
+}
+
+ReadOutcome read_json_lines(LineReader& reader, std::string_view source_name,
+                            GraspVisitor& visitor) {
+  std::string_view line;
+  const auto where = [&reader, source_name] { return place(source_name, reader.line_number()); };
+  GraspSaxHandler handler(GraspSaxHandler::Mode::line, visitor, where);
+  LineReader::Status status;
+  while ((status = reader.next_line(line)) == LineReader::Status::line) {
+    if (is_blank(line)) continue;
+    handler.start_line();
+    if (!Json::sax_parse(line.begin(), line.end(), &handler)) {
+      if (handler.stopped_by_visitor()) return {ReadOutcome::Kind::stopped, {}};
+      // A line that is not a JSON object is one bad record; the next line starts afresh.
+      RecordError error;
+      error.message = handler.invalid_message();
+      if (!visitor.on_record_error(error)) return {ReadOutcome::Kind::stopped, {}};
+    }
+  }
+  if (status == LineReader::Status::too_long) {
+    return {ReadOutcome::Kind::invalid, place(source_name, reader.line_number()) +
+                                            ": line longer than " +
+                                            std::to_string(kLongestLine) + " bytes"};
+  }
+  if (status == LineReader::Status::read_error) {
+    return {ReadOutcome::Kind::unreadable,
+            std::string(source_name) + ": cannot read: " + std::strerror(reader.read_errno())};
+  }
+  return {};
+}
+
+}  // namespace
+
+std::optional<InputFormat> input_format_from_path(std::string_view path) {
+  const std::size_t dot = path.rfind('.');
+  if (dot == std::string_view::npos || path.find('/', dot) != std::string_view::npos) {
+    return std::nullopt;
+  }
+  const std::string_view extension = path.substr(dot + 1);
+  if (extension == "csv") return InputFormat::csv;
+  if (extension == "jsonl" || extension == "ndjson") return InputFormat::jsonl;
+  if (extension == "json") return InputFormat::json;
+  return std::nullopt;
+}
+
+std::optional<InputFormat> input_format_from_name(std::string_view name) {
+  if (name == "csv") return InputFormat::csv;
+  if (name == "jsonl") return InputFormat::jsonl;
+  if (name == "json") return InputFormat::json;
+  return std::nullopt;
+}
+
+std::string_view input_format_name(InputFormat format) {
+  switch (format) {
+    case InputFormat::csv: return "csv";
+    case InputFormat::jsonl: return "jsonl";
+    case InputFormat::json: return "json";
+  }
+  return "";
+}
+
+ReadOutcome read_grasps(LineReader& reader, InputFormat format, std::string_view source_name,
+                        GraspVisitor& visitor) {
+  switch (format) {
+    case InputFormat::csv: return read_csv(reader, source_name, visitor);
+    case InputFormat::jsonl: return read_json_lines(reader, source_name, visitor);
+    case InputFormat::json: return read_json_document(reader, source_name, visitor);
+  }
+  return {};
+}
+
+}  // namespace iglic::io

@@ -1,0 +1,42 @@
+#pragma once
+// Writers for classification results: CSV, JSON Lines, a JSON document and explained text.
+// Every format carries the same fields in the same order:
+//   name, psi1, psi2, ratio, tg_ratio, outcome, n21, n23, n24, c2_star, c1_star
+// (and `error` for records that could not be read, with --keep-going). Unknown values
+// are empty CSV cells or JSON nulls; numbers are the shortest text that reads back to the
+// same double.
+
+#include <memory>
+#include <optional>
+#include <string_view>
+
+#include "core/liftability.h"
+#include "io/grasp_reader.h"
+#include "io/streams.h"
+
+namespace iglic::io {
+
+enum class OutputFormat { text, csv, jsonl, json };
+
+std::optional<OutputFormat> output_format_from_name(std::string_view name);
+/// The output format that mirrors an input format.
+OutputFormat output_format_for(InputFormat format);
+
+class ResultWriter {
+ public:
+  virtual ~ResultWriter() = default;
+  /// Before the first record (a CSV header, the opening of a JSON document).
+  virtual void begin() {}
+  virtual void write(const GraspInput& input, const LiftabilityResult& result) = 0;
+  /// A record that could not be read: outcome `error` and its message.
+  virtual void write_error(const RecordError& error) = 0;
+  /// After the last record, also when the run stops early, so a JSON document is closed.
+  virtual void end() {}
+};
+
+/// A writer appending to `sink`. `error_column` adds the CSV column `error` (used with
+/// --keep-going, where rows may carry errors).
+std::unique_ptr<ResultWriter> make_result_writer(OutputFormat format, OutputSink& sink,
+                                                 bool error_column);
+
+}  // namespace iglic::io

@@ -1,0 +1,88 @@
+#pragma once
+// Byte streams for iglic's batch pipeline: a line reader over a file descriptor that
+// flushes the output before it would wait for more input, so a pipeline sees each result
+// as soon as its row has been read, and an output buffer that notices a closed pipe or a
+// full disk instead of dying of SIGPIPE or losing data silently.
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace iglic::io {
+
+/// Longest input line iglic accepts, in bytes. A longer one is an error, so memory stays
+/// bounded whatever the input.
+inline constexpr std::size_t kLongestLine = 1 << 20;
+
+/// Reads a file descriptor line by line with a fixed-size buffer.
+class LineReader {
+ public:
+  /// `fd` stays owned by the caller. `before_waiting` runs before each read(2), the only
+  /// place the reader can block.
+  explicit LineReader(int fd, std::function<void()> before_waiting = {});
+
+  enum class Status { line, end, too_long, read_error };
+
+  /// The next line without its terminator ("\n" or "\r\n"), valid until the next call.
+  /// A UTF-8 byte-order mark at the very start of the input is skipped.
+  Status next_line(std::string_view& line);
+
+  /// The next byte, for parsers that read characters rather than lines; -1 at the end
+  /// (or on a read error, reported by read_failed()).
+  int next_byte();
+
+  /// 1-based number of the line last returned (or the line next_byte() is in).
+  std::size_t line_number() const { return line_number_; }
+  /// 1-based column of the byte next_byte() last returned.
+  std::size_t column() const { return column_; }
+  /// errno of a failed read, 0 if none failed.
+  int read_errno() const { return read_errno_; }
+
+ private:
+  bool fill();  // false at end of input or on error
+  void skip_byte_order_mark();
+
+  int fd_;
+  std::function<void()> before_waiting_;
+  std::string buffer_;
+  std::size_t begin_{0};
+  std::size_t end_{0};
+  bool at_end_{false};
+  bool started_{false};
+  std::size_t line_number_{0};
+  std::size_t column_{0};
+  bool byte_started_line_{true};
+  int read_errno_{0};
+};
+
+/// A buffered writer to a file descriptor. After the first failed write it drops further
+/// output and remembers why: a closed pipe (the reader has gone, as with `| head`) or any
+/// other error (a full disk).
+class OutputSink {
+ public:
+  explicit OutputSink(int fd) : fd_(fd) {}
+  OutputSink(const OutputSink&) = delete;
+  OutputSink& operator=(const OutputSink&) = delete;
+
+  /// The text to append to. Call maybe_flush() after appending a record.
+  std::string& buffer() { return buffer_; }
+  /// Writes the buffer out once it holds more than a block.
+  void maybe_flush() {
+    if (buffer_.size() >= kFlushThreshold) flush();
+  }
+  /// Writes everything buffered. Returns false if the stream has failed.
+  bool flush();
+
+  bool failed() const { return write_errno_ != 0; }
+  bool pipe_closed() const;
+  int write_errno() const { return write_errno_; }
+
+ private:
+  static constexpr std::size_t kFlushThreshold = 1 << 16;
+  int fd_;
+  std::string buffer_;
+  int write_errno_{0};
+};
+
+}  // namespace iglic::io

@@ -1,0 +1,18 @@
+#pragma once
+// Quoting user text inside messages, so that an error about binary garbage or invalid
+// UTF-8 still prints as one readable line.
+
+#include <string>
+#include <string_view>
+
+namespace iglic::io {
+
+/// True if `text` is well-formed UTF-8 (no overlong forms, surrogates or values past
+/// U+10FFFF).
+bool is_valid_utf8(std::string_view text);
+
+/// `text` in double quotes, cut to `longest` bytes with "...", control characters and (in
+/// text that is not valid UTF-8) every non-ASCII byte written as \xNN.
+std::string quote_for_message(std::string_view text, std::size_t longest = 40);
+
+}  // namespace iglic::io

@@ -1,0 +1,16 @@
+# Fails if a file of the core includes anything but the standard library, Eigen and the
+# core itself. Run by CTest: cmake -DCORE_DIR=... -P check_core_includes.cmake
+file(GLOB core_files "${CORE_DIR}/*.h" "${CORE_DIR}/*.cc")
+set(bad "")
+foreach(file IN LISTS core_files)
+  file(STRINGS "${file}" includes REGEX "^#include")
+  foreach(line IN LISTS includes)
+    if(line MATCHES "^#include [<\"](nlohmann|CLI|cairo|io/|render/|cli/)")
+      list(APPEND bad "${file}: ${line}")
+    endif()
+  endforeach()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "the core includes what it must not:\n${bad}")
+endif()
+message(STATUS "core includes: only the standard library, Eigen and core/")
