@@ -45,37 +45,41 @@ bool is_result_field(std::string_view name) {
 }
 
 // Accumulates one record's fields, whichever format they come from, and checks them as a
-// whole at the end.
+// whole at the end. Places for messages are passed as callables and only built on an error,
+// so a good record costs no string work.
 class RecordBuilder {
  public:
   void clear() {
-    *this = RecordBuilder{};
+    input_.name.reset();
+    input_.grasp = GraspConfiguration{};
+    present_ = {};
+    error_.clear();
   }
   bool failed() const { return !error_.empty(); }
   void fail(std::string message) {
     if (error_.empty()) error_ = std::move(message);
   }
-  void set_name(std::string name) { input_.name = std::move(name); }
+  void set_name(std::string_view name) { input_.name.emplace(name); }
 
-  // Stores a field given as text (a CSV cell or a JSON string). `where` names it.
-  void set_text(Field field, std::string_view text, const std::string& where) {
+  // Stores a field given as text (a CSV cell or a JSON string); where() names it.
+  template <class Where>
+  void set_text(Field field, std::string_view text, const Where& where) {
     const bool angle = field == Field::psi1 || field == Field::psi2;
     const ParsedNumber parsed = angle ? parse_angle(text) : parse_number(text);
     if (parsed.error != NumberTextError::none) {
-      fail(where + ": " + describe_number_error(text, parsed.error, angle));
+      fail(where() + ": " + describe_number_error(text, parsed.error, angle));
       return;
     }
     set_number(field, parsed.value, text, where);
   }
 
   // Stores a numeric field; `text` is how it was written, for messages.
-  void set_number(Field field, double value, std::string_view text, const std::string& where) {
+  template <class Where>
+  void set_number(Field field, double value, std::string_view text, const Where& where) {
     if (!std::isfinite(value)) {
-      fail(where + ": " + describe_number_error(text, NumberTextError::out_of_range, false));
+      fail(where() + ": " + describe_number_error(text, NumberTextError::out_of_range, false));
       return;
     }
-    texts_[static_cast<std::size_t>(field)] = std::string(text);
-    wheres_[static_cast<std::size_t>(field)] = where;
     switch (field) {
       case Field::psi1: input_.grasp.psi1 = value; break;
       case Field::psi2: input_.grasp.psi2 = value; break;
@@ -86,34 +90,35 @@ class RecordBuilder {
     present_[static_cast<std::size_t>(field)] = true;
   }
 
-  // The finished record, or its error. `where_missing` names the record for a missing field.
-  bool finish(const std::string& where_missing, GraspInput& input, RecordError& error) {
+  // The finished record, or null after which error() tells why. record_place() names the
+  // record (for a missing field), field_place(field) a field (for a value the model refuses).
+  template <class RecordPlace, class FieldPlace>
+  const GraspInput* finish(const RecordPlace& record_place, const FieldPlace& field_place) {
     for (const Field required : {Field::psi1, Field::psi2, Field::ratio}) {
       if (!failed() && !present_[static_cast<std::size_t>(required)]) {
-        fail(where_missing + ": missing " + std::string(kFields[static_cast<std::size_t>(
-                                                required)].first));
+        fail(record_place() + ": missing " +
+             std::string(kFields[static_cast<std::size_t>(required)].first));
       }
     }
     if (!failed()) {
       if (const auto invalid = grasp_configuration_error(input_.grasp)) {
-        const auto index = static_cast<std::size_t>(*field_named(invalid->field));
-        fail(wheres_[index] + ": " + texts_[index] + " " + std::string(invalid->requirement));
+        const Field field = *field_named(invalid->field);
+        std::string value;
+        append_number(value, field == Field::psi1    ? input_.grasp.psi1
+                             : field == Field::psi2  ? input_.grasp.psi2
+                             : field == Field::ratio ? input_.grasp.ratio
+                                                     : *input_.grasp.tg_ratio);
+        fail(field_place(field) + ": " + value + " " + std::string(invalid->requirement));
       }
     }
-    if (failed()) {
-      error.message = error_;
-      error.name = input_.name;
-      return false;
-    }
-    input = input_;
-    return true;
+    return failed() ? nullptr : &input_;
   }
+
+  RecordError error() const { return {error_, input_.name}; }
 
  private:
   GraspInput input_{};
   std::array<bool, kFields.size()> present_{};
-  std::array<std::string, kFields.size()> texts_{};
-  std::array<std::string, kFields.size()> wheres_{};
   std::string error_{};
 };
 
@@ -244,46 +249,49 @@ ReadOutcome read_csv(LineReader& reader, std::string_view source_name,
   }
 
   RecordBuilder record;
-  GraspInput input;
-  RecordError error;
   while ((status = reader.next_line(line)) == LineReader::Status::line) {
     if (is_blank(line)) continue;
-    const std::string row_place = place(source_name, reader.line_number());
+    const auto row_place = [&] { return place(source_name, reader.line_number()); };
+    const auto cell_place = [&](std::size_t column) {
+      return row_place() + ": column " + column_names[column];
+    };
     record.clear();
     if (!split_csv_line(line, cells, storage)) {
-      record.fail(row_place + ": misplaced or unterminated quote");
+      record.fail(row_place() + ": misplaced or unterminated quote");
     } else if (cells.size() != column_field.size()) {
-      record.fail(row_place + ": " + std::to_string(cells.size()) + " cells, but the header has " +
-                  std::to_string(column_field.size()) + " columns");
+      record.fail(row_place() + ": " + std::to_string(cells.size()) +
+                  " cells, but the header has " + std::to_string(column_field.size()) +
+                  " columns");
     } else {
-      if (const std::size_t column = field_column[static_cast<std::size_t>(Field::name)];
-          column != kIgnored && !trim_cell(cells[column]).empty()) {
-        const std::string_view name = trim_cell(cells[column]);
-        if (is_valid_utf8(name)) {
-          record.set_name(std::string(name));
-        } else {
-          record.fail(row_place + ": column name: " + quote_for_message(name) +
-                      " is not valid UTF-8");
-        }
-      }
       for (std::size_t column = 0; column < cells.size(); ++column) {
         const std::size_t index = column_field[column];
-        if (index == kIgnored || index == static_cast<std::size_t>(Field::name)) continue;
+        if (index == kIgnored) continue;
         const auto field = static_cast<Field>(index);
         const std::string_view cell = trim_cell(cells[column]);
+        const auto where = [&] { return cell_place(column); };
+        if (field == Field::name) {
+          if (cell.empty()) continue;
+          if (is_valid_utf8(cell)) {
+            record.set_name(cell);
+          } else {
+            record.fail(where() + ": " + quote_for_message(cell) + " is not valid UTF-8");
+          }
+          continue;
+        }
         // An empty tg_ratio cell means "not known"; a required column must have a value.
         if (cell.empty() && field == Field::tg_ratio) continue;
-        const std::string where = row_place + ": column " + column_names[column];
         if (cell.empty()) {
-          record.fail(where + ": empty cell");
+          record.fail(where() + ": empty cell");
           continue;
         }
         record.set_text(field, cell, where);
       }
     }
-    const bool keep_reading = record.finish(row_place, input, error)
-                                  ? visitor.on_grasp(input)
-                                  : visitor.on_record_error(error);
+    const GraspInput* input = record.finish(row_place, [&](Field field) {
+      return cell_place(field_column[static_cast<std::size_t>(field)]);
+    });
+    const bool keep_reading =
+        input ? visitor.on_grasp(*input) : visitor.on_record_error(record.error());
     if (!keep_reading) return {ReadOutcome::Kind::stopped, {}};
   }
   if (status != LineReader::Status::end) return read_failure(status);
@@ -373,13 +381,13 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
       return true;
     }
     // The end of a grasp record.
-    GraspInput input;
-    RecordError error;
-    const bool good = record_.finish(record_place_ + ": " + record_path_without_dot(), input,
-                                     error);
+    const GraspInput* input = record_.finish(
+        [this] { return record_place_ + ": " + record_path_without_dot(); },
+        [this](Field field) { return field_places_[static_cast<std::size_t>(field)]; });
     ++record_index_;
     state_ = mode_ == Mode::document ? State::in_grasps : State::finished;
-    const bool keep_reading = good ? visitor_.on_grasp(input) : visitor_.on_record_error(error);
+    const bool keep_reading =
+        input ? visitor_.on_grasp(*input) : visitor_.on_record_error(record_.error());
     if (!keep_reading) stopped_by_visitor_ = true;
     return keep_reading;
   }
@@ -574,7 +582,8 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
   }
 
   void on_record_value(const Scalar& scalar) {
-    const std::string where = where_() + ": " + record_path() + key_;
+    const std::string where_text = where_() + ": " + record_path() + key_;
+    const auto where = [&where_text] { return where_text; };
     const std::optional<Field> field = field_named(key_);
     if (!field) {
       if (!is_result_field(key_)) {
@@ -590,17 +599,18 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
       if (scalar.kind == Scalar::Kind::string) {
         record_.set_name(scalar.text);
       } else {
-        record_.fail(where + " must be a string");
+        record_.fail(where_text + " must be a string");
       }
       return;
     }
+    field_places_[static_cast<std::size_t>(*field)] = where_text;
     if (scalar.kind == Scalar::Kind::number) {
       record_.set_number(*field, scalar.number, scalar.text, where);
     } else if (scalar.kind == Scalar::Kind::string &&
                (*field == Field::psi1 || *field == Field::psi2)) {
       record_.set_text(*field, scalar.text, where);
     } else {
-      record_.fail(where + (*field == Field::psi1 || *field == Field::psi2
+      record_.fail(where_text + (*field == Field::psi1 || *field == Field::psi2
                                 ? " must be a number (radians) or an angle string"
                                 : " must be a number"));
     }
@@ -617,6 +627,7 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
   std::set<std::string> seen_document_keys_{};
   std::set<std::string> warned_{};
   std::string record_place_{};
+  std::array<std::string, kFields.size()> field_places_{};  // of the record being read
   std::size_t record_index_{0};
   bool stopped_by_visitor_{false};
   bool saw_grasps_{false};

@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(iglic_benchmarks classify_benchmark.cc)
+target_link_libraries(iglic_benchmarks PRIVATE iglic_io benchmark::benchmark_main iglic_warnings)
