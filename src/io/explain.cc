@@ -74,7 +74,8 @@ std::string explain_classification(const GraspInput& input, const LiftabilityRes
   // Steps 6 and 7.
   switch (result.outcome) {
     case Outcome::jam:
-      text += "6-7. Neither support contact can break: squeezing presses the object onto the "
+      text += "6. P is in neither B3 nor B4.\n";
+      text += "7. Neither support contact can break: squeezing presses the object onto the "
               "support and jams the fingers.\n";
       break;
     case Outcome::break3:
@@ -85,6 +86,10 @@ std::string explain_classification(const GraspInput& input, const LiftabilityRes
                 "needing the smaller squeeze breaks (Eq. 8): contact 3 at c2 = " +
                 optional_number(result.c2_breaking_3) + " mg, contact 4 at c2 = " +
                 optional_number(result.c2_breaking_4) + " mg.\n";
+      } else {
+        text += "6. P is not in both B3 and B4, so only the contact of step ";
+        text += result.in_b3 ? "2" : "5";
+        text += " can break.\n";
       }
       if (result.outcome == Outcome::break3) {
         text += "7. Contact 3 (left) breaks: the object rolls clockwise about contact 4.\n";
