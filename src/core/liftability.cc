@@ -37,7 +37,7 @@ std::optional<GraspConfigurationError> grasp_configuration_error(
       return GraspConfigurationError{
           "tg_ratio",
           "must lie strictly between -1 and 0 (the weight's line of action must pass "
-          "between the support contacts, NOTES.md (7))"};
+          "between the support contacts, inequality (7))"};
     }
   }
   return std::nullopt;
