@@ -19,6 +19,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 
 # Warnings for our own targets only.
 add_library(iglic_warnings INTERFACE)
@@ -35,6 +36,7 @@ endif()
 # The core: the mechanics and the chart's geometry as data. Eigen only.
 add_library(iglic_core STATIC
   src/core/angles.cc
+  src/core/chart.cc
   src/core/liftability.cc
   src/core/wrench.cc
 )
@@ -53,15 +55,24 @@ add_library(iglic_io STATIC
 )
 target_link_libraries(iglic_io PUBLIC iglic_core PRIVATE nlohmann_json::nlohmann_json iglic_warnings)
 
+# Drawing the chart with Cairo: PNG, SVG, PDF, off-screen.
+add_library(iglic_render STATIC
+  src/render/chart_renderer.cc
+)
+target_link_libraries(iglic_render PUBLIC iglic_core PRIVATE PkgConfig::Cairo PkgConfig::PNG
+                      iglic_warnings)
+
 # The command line.
 add_executable(iglic
   cli/main.cc
   cli/angle_arguments.cc
+  cli/chart_command.cc
   cli/classify_command.cc
+  cli/plot_command.cc
 )
 target_include_directories(iglic PRIVATE cli)
 target_compile_definitions(iglic PRIVATE IGLIC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(iglic PRIVATE iglic_io CLI11::CLI11 iglic_warnings)
+target_link_libraries(iglic PRIVATE iglic_io iglic_render CLI11::CLI11 iglic_warnings)
 
 if(IGLIC_BUILD_TESTS)
   enable_testing()

@@ -7,9 +7,11 @@
 #include <CLI/CLI.hpp>
 
 #include "angle_arguments.h"
+#include "chart_command.h"
 #include "classify_command.h"
 #include "exit_status.h"
 #include "io/atomic_file.h"
+#include "plot_command.h"
 
 int main(int argc, char** argv) {
   // A closed output pipe is reported by write(2) as EPIPE and handled where we write.
@@ -32,9 +34,13 @@ int main(int argc, char** argv) {
 
     iglic::cli::ClassifyOptions classify_options;
     CLI::App& classify = iglic::cli::add_classify_command(app, classify_options);
+    iglic::cli::PlotOptions plot_options;
+    CLI::App& plot = iglic::cli::add_plot_command(app, plot_options);
+    iglic::cli::ChartCommandOptions chart_options;
+    CLI::App& chart = iglic::cli::add_chart_command(app, chart_options);
 
     std::vector<std::string> arguments = iglic::cli::join_negative_values(
-        argc, argv, {"--psi1", "--psi2", "--ratio", "--tg-ratio"});
+        argc, argv, {"--psi1", "--psi2", "--ratio", "--tg-ratio", "--ratios"});
     // CLI11 takes the arguments in reverse order, without the program name.
     std::vector<std::string> reversed(arguments.rbegin(), arguments.rend() - 1);
     try {
@@ -44,6 +50,8 @@ int main(int argc, char** argv) {
       return code == 0 ? iglic::cli::kSuccess : iglic::cli::kUsageError;
     }
     if (classify.parsed()) return iglic::cli::run_classify(classify_options);
+    if (plot.parsed()) return iglic::cli::run_plot(plot_options);
+    if (chart.parsed()) return iglic::cli::run_chart(chart_options);
     return iglic::cli::kUsageError;
   } catch (const std::bad_alloc&) {
     std::cerr << "iglic: out of memory\n";

@@ -1,0 +1,203 @@
+#include "plot_command.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <iostream>
+#include <memory>
+
+#include "core/chart.h"
+#include "exit_status.h"
+#include "io/atomic_file.h"
+#include "io/grasp_reader.h"
+#include "io/streams.h"
+
+namespace iglic::cli {
+namespace {
+
+// Adds each grasp to the chart as it is read; bad records follow classify's policy.
+class ChartingVisitor : public io::GraspVisitor {
+ public:
+  ChartingVisitor(ChartBuilder& builder, bool keep_going)
+      : builder_(builder), keep_going_(keep_going) {}
+
+  bool on_grasp(const io::GraspInput& input) override {
+    builder_.add_grasp(input.name.value_or(""), input.grasp);
+    return true;
+  }
+  bool on_record_error(const io::RecordError& error) override {
+    had_bad_record_ = true;
+    print_chart_error(error.message);
+    return keep_going_;
+  }
+  void on_warning(std::string_view message) override {
+    std::cerr << "iglic: warning: " << message << '\n';
+  }
+  bool had_bad_record() const { return had_bad_record_; }
+
+ private:
+  ChartBuilder& builder_;
+  bool keep_going_;
+  bool had_bad_record_{false};
+};
+
+// "samples/fig7.json" -> "fig7.json".
+std::string base_name(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// "samples/fig7.json" -> "fig7": the default output sits in the working directory.
+std::string stem_of(const std::string& path) {
+  std::string base = base_name(path);
+  const std::size_t dot = base.rfind('.');
+  if (dot != std::string::npos && dot > 0) base.erase(dot);
+  return base.empty() ? "chart" : base;
+}
+
+}  // namespace
+
+CLI::App& add_plot_command(CLI::App& app, PlotOptions& options) {
+  CLI::App& command = *app.add_subcommand(
+      "plot", "Classify every grasp of a file and draw it on the chart, each with its curve C");
+  command.add_option("GRASPS", options.input,
+                     "CSV, JSON Lines or {\"grasps\": [...]} JSON file of grasps (- for "
+                     "standard input with --input-format); a JSON document may also carry "
+                     "\"title\", \"ratios\" and \"units\"")
+      ->required();
+  command.add_option("--input-format", options.input_format,
+                     "Input format when the extension does not tell")
+      ->check(CLI::IsMember({"csv", "jsonl", "json"}))
+      ->type_name("csv|jsonl|json");
+  add_chart_output_options(command, options.output);
+  command.add_flag("--shade", options.output.shade,
+                   "When every grasp on the chart has the same ratio: shade region B4 below its "
+                   "curve C and say whether B3 holds");
+  command.add_flag("--keep-going", options.keep_going,
+                   "Draw the chart of the good records even if some are bad (the exit status "
+                   "is still 2)");
+  command.footer(
+      "Examples:\n"
+      "  iglic plot samples/fig7.json -o fig7.png\n"
+      "  iglic plot samples/paper-grasps.csv -o grasps.svg --degrees\n"
+      "  generate-grasps | iglic plot - --input-format csv -o chart.pdf\n"
+      "\n"
+      "Markers: jam square, break3 left-pointing triangle (contact 3, the left one, breaks),\n"
+      "break4 right-pointing triangle, break34 diamond, break3or4 circle; grasps outside the\n"
+      "chart (slide) are listed beside it. Over 30 grasps the names are left off, over 6\n"
+      "distinct ratios the grasps' own curves. Without -o the chart goes to GRASPS's name\n"
+      "with .png (or the --format's extension) in the working directory.\n"
+      "Exit status: 0 success, 1 usage error, 2 bad input data, 3 a file cannot be read or "
+      "written.");
+  return command;
+}
+
+int run_plot(const PlotOptions& options) {
+  const ChartOutputOptions& output = options.output;
+  const std::string& path = options.input;
+  const bool from_stdin = path == "-";
+  const std::optional<io::InputFormat> input_format =
+      options.input_format ? io::input_format_from_name(*options.input_format)
+                           : io::input_format_from_path(path);
+  if (!input_format) {
+    print_chart_error(from_stdin ? "cannot tell the format of standard input: give "
+                                   "--input-format csv, jsonl or json"
+                                 : "cannot tell the format of " + path +
+                                       " from its extension (.csv, .jsonl, .json): give "
+                                       "--input-format");
+    return kUsageError;
+  }
+  if (from_stdin && !output.output) {
+    print_chart_error("plotting standard input needs -o FILE (or -o - for standard output)");
+    return kUsageError;
+  }
+  std::optional<std::vector<double>> ratios;
+  if (output.ratios) {
+    ratios = parse_ratio_list(*output.ratios, "--ratios");
+    if (!ratios) return kBadInputData;
+  }
+  const std::optional<ChartDestination> destination = chart_destination(output, stem_of(path));
+  if (!destination) return kUsageError;
+
+  int input_fd = STDIN_FILENO;
+  if (!from_stdin) {
+    input_fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (input_fd < 0) {
+      print_chart_error("cannot read " + path + ": " + std::strerror(errno));
+      return kFileError;
+    }
+  }
+  std::unique_ptr<io::AtomicFile> file;
+  if (destination->path != "-") {
+    file = std::make_unique<io::AtomicFile>(destination->path);
+    if (!file->ok()) {
+      print_chart_error(file->error());
+      if (!from_stdin) ::close(input_fd);
+      return kFileError;
+    }
+  }
+
+  ChartBuilder builder;
+  ChartingVisitor visitor(builder, options.keep_going);
+  io::LineReader reader(input_fd);
+  const io::ReadOutcome outcome =
+      io::read_grasps(reader, *input_format, from_stdin ? "<stdin>" : path, visitor);
+  if (!from_stdin) ::close(input_fd);
+  switch (outcome.kind) {
+    case io::ReadOutcome::Kind::finished:
+    case io::ReadOutcome::Kind::stopped:
+      break;
+    case io::ReadOutcome::Kind::invalid:
+      print_chart_error(outcome.message);
+      return kBadInputData;
+    case io::ReadOutcome::Kind::unreadable:
+      print_chart_error(outcome.message);
+      return kFileError;
+  }
+  // As classify: a bad record stops the run and leaves the output alone, unless
+  // --keep-going, which draws the good records and still ends with status 2.
+  if (visitor.had_bad_record() && !options.keep_going) return kBadInputData;
+  const int status = visitor.had_bad_record() ? kBadInputData : kSuccess;
+
+  // The command line first, then the JSON document, then the defaults.
+  const io::ChartSettings& settings = outcome.settings;
+  iglic::ChartOptions chart_options;
+  if (ratios) {
+    chart_options.ratios = *ratios;
+  } else if (settings.ratios) {
+    chart_options.ratios = *settings.ratios;
+  }
+  chart_options.degrees = output.degrees || settings.degrees.value_or(false);
+  if (output.shade) {
+    if (builder.grasp_ratios().size() != 1) {
+      print_chart_error("--shade shades region B4 for one ratio, but the grasps on the chart have " +
+                        (builder.grasp_ratios().size() > kMaxGraspCurves
+                             ? "more than " + std::to_string(kMaxGraspCurves)
+                             : std::to_string(builder.grasp_ratios().size())) +
+                        " distinct ratios");
+      return kUsageError;
+    }
+    chart_options.shaded_ratio = builder.grasp_ratios().front();
+  }
+  if (output.title) {
+    chart_options.title = *output.title;
+  } else if (settings.title) {
+    chart_options.title = *settings.title;
+  }
+  Chart chart = std::move(builder).finish(chart_options);
+  if (!output.title && !settings.title) {
+    chart.title = "Initial Grasp Liftability Chart: " + std::to_string(chart.grasp_count) +
+                  (chart.grasp_count == 1 ? " grasp" : " grasps") + " from " +
+                  (from_stdin ? std::string("standard input") : base_name(path));
+  }
+  if (chart.grasp_count == 0) {
+    std::cerr << "iglic: " << (from_stdin ? std::string("standard input") : path)
+              << " holds no grasps: drawing the bare chart\n";
+  }
+  const int written = write_chart(chart, output, *destination, file.get());
+  return written != kSuccess ? written : status;
+}
+
+}  // namespace iglic::cli

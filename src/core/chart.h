@@ -1,0 +1,172 @@
+#pragma once
+// The Initial Grasp Liftability Chart of J. C. Trinkle and R. P. Paul (IEEE Trans. Robotics
+// and Automation, 1989) as plain data, for a drawing layer to draw (equation numbers are
+// those of shared/paper/NOTES.md).
+//
+// The chart is the square psi2 in [-pi/2, pi/2] (region S', horizontal) by psi1 in
+// [pi/2, 3pi/2] (region S, vertical). A grasp is the point P = (psi2, psi1). For a moment-
+// arm ratio r = t2/t3 the curve C: psi1 = pi + atan((sin psi2 - r) / cos psi2) (15) bounds
+// region B4 (contact 4 can break, n24 < 0) from above; region B3 (contact 3 can break,
+// n23 = -r < 0 (12)-(13)) is the whole chart when r > 0 and empty otherwise. Everything here
+// is in chart coordinates (radians); nothing knows about pixels, fonts or files.
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/angles.h"
+#include "core/liftability.h"
+
+namespace iglic {
+
+/// A point of the chart: finger 2's angle across, finger 1's angle up, radians.
+struct ChartPoint {
+  double psi2{};  ///< Horizontal, in [-pi/2, pi/2].
+  double psi1{};  ///< Vertical, in [pi/2, 3pi/2].
+};
+
+/// The chart's edges, radians.
+inline constexpr double kChartPsi2Min = -kHalfPi;
+inline constexpr double kChartPsi2Max = kHalfPi;
+inline constexpr double kChartPsi1Min = kHalfPi;
+inline constexpr double kChartPsi1Max = kPi + kHalfPi;
+
+/// The curve family drawn when nothing else is asked for (the paper's Fig. 4 and more).
+inline constexpr std::array<double, 9> kDefaultRatios{-2, -1, -0.6, -0.3, 0, 0.3, 0.6, 1, 2};
+
+/// Inside-chart grasps up to which each marker carries its name.
+inline constexpr std::size_t kMaxLabelledMarkers = 30;
+/// Distinct ratios among the grasps up to which each grasp's own curve C is drawn.
+inline constexpr std::size_t kMaxGraspCurves = 6;
+/// Grasps outside the chart named in the chart's note; the rest are counted.
+inline constexpr std::size_t kMaxListedSlides = 8;
+
+/// The curve C (15) for ratio r, sampled adaptively so that straight segments between the
+/// points stay within `tolerance` radians of the curve, and no segment is longer than
+/// `longest_step` radians. The first and last points lie on the left and right edges at the
+/// exact limits of curve_psi1_at_edge; the points run left to right.
+std::vector<ChartPoint> sample_curve(double ratio, double tolerance = 1e-4,
+                                     double longest_step = 0.02);
+
+/// A curve C of the chart with what it takes to label it.
+struct ChartCurve {
+  double ratio{};                      ///< t2/t3.
+  std::vector<ChartPoint> points{};    ///< From sample_curve.
+  /// "r = −0.6" (UTF-8, with a real minus sign); for the diagonal "r = 0 (diagonal)", then
+  /// the shorter "r = 0": the first that fits is drawn.
+  std::vector<std::string> labels{};
+  /// Where a label may sit on the curve, best first; a drawing layer takes the first one
+  /// at which the label is legible and does without a label if there is none.
+  std::vector<ChartPoint> label_anchors{};
+};
+
+/// A tick mark on an axis and its label.
+struct ChartTick {
+  double position{};    ///< Radians along the axis.
+  std::string label{};  ///< "−π/4", "3π/2", or "−45°" (UTF-8).
+};
+
+/// How a grasp's marker is drawn: crowded charts get smaller markers.
+enum class MarkerDensity {
+  few,    ///< Up to kMaxLabelledMarkers: full-size markers with names.
+  many,   ///< Up to 2,000: smaller markers, no names.
+  crowd,  ///< More: dots.
+};
+
+/// One grasp inside the chart.
+struct ChartMarker {
+  ChartPoint at{};
+  Outcome outcome{Outcome::jam};
+  std::string name{};  ///< Only filled in when the chart labels its markers.
+};
+
+/// A grasp's own curve C, drawn dashed in the colour of its grasps' outcome.
+struct GraspCurve {
+  ChartCurve curve{};
+  /// The outcome shared by every grasp with this ratio; empty when they differ.
+  std::optional<Outcome> outcome{};
+};
+
+/// A grasp outside the chart (outcome slide), for the chart's note.
+struct SlideEntry {
+  std::string name{};
+  std::string position{};  ///< "ψ1 = 1.047, ψ2 = 0" in the chart's units.
+};
+
+/// Region B4 for one ratio, shaded: the part of the chart below C.
+struct ShadedRegion {
+  double ratio{};
+  std::vector<ChartPoint> polygon{};  ///< C left to right, then the bottom corners.
+  bool b3_holds{};  ///< Contact 3 can break everywhere in the chart (r > 0), else nowhere.
+};
+
+/// Everything a drawing layer needs to draw one chart.
+struct Chart {
+  std::string title{};
+  bool degrees{};  ///< Tick labels in degrees rather than fractions of pi.
+  std::vector<ChartTick> psi2_ticks{};
+  std::vector<ChartTick> psi1_ticks{};
+  std::string psi2_title{};
+  std::string psi1_title{};
+  std::vector<ChartCurve> family{};
+  std::optional<ShadedRegion> shaded{};
+  std::vector<GraspCurve> grasp_curves{};
+  /// True when the inside grasps have more than kMaxGraspCurves distinct ratios, too many
+  /// to draw each grasp's curve C.
+  bool grasp_curves_omitted{};
+  std::vector<ChartMarker> markers{};  ///< In input order.
+  MarkerDensity density{MarkerDensity::few};
+  bool labelled_markers{};
+  std::vector<SlideEntry> slides{};  ///< The first kMaxListedSlides, in input order.
+  std::size_t slide_count{};
+  std::array<std::size_t, 6> outcome_counts{};  ///< Indexed by static_cast<int>(Outcome).
+  std::size_t grasp_count{};
+};
+
+/// What to draw besides the grasps.
+struct ChartOptions {
+  std::string title{};
+  std::vector<double> ratios{kDefaultRatios.begin(), kDefaultRatios.end()};
+  bool degrees{};
+  /// Shade B4 for this ratio (and say whether B3 holds).
+  std::optional<double> shaded_ratio{};
+};
+
+/// Builds a chart grasp by grasp, so a long input is never held as a whole. What is drawn
+/// besides the grasps (ChartOptions) is given at the end, since a JSON document says it
+/// only once it has been read.
+class ChartBuilder {
+ public:
+  /// Classifies `grasp` and adds it. Precondition: grasp_configuration_error(grasp) is
+  /// empty. An empty name reads as "grasp N" (N counting from 1 in input order).
+  void add_grasp(const std::string& name, const GraspConfiguration& grasp);
+
+  /// The distinct ratios of the grasps inside the chart so far, in order of appearance;
+  /// only the first kMaxGraspCurves + 1 are kept.
+  const std::vector<double>& grasp_ratios() const { return ratios_seen_; }
+
+  /// The chart of everything added, with `options`. Precondition: finite ratios.
+  Chart finish(const ChartOptions& options) &&;
+
+ private:
+  struct Slide {
+    std::string name{};
+    double psi1{};
+    double psi2{};
+  };
+  Chart chart_;
+  std::vector<Slide> slides_;
+  std::vector<double> ratios_seen_;
+  std::vector<std::optional<Outcome>> ratio_outcomes_;
+};
+
+/// The label of a curve: "r = −0.6", "r = 0".
+std::string curve_label(double ratio);
+
+/// An angle as a tick label: a multiple of pi/4 as "−π/4", "3π/2", "0", or degrees "−45°".
+/// Precondition: `radians` is a multiple of pi/4 within rounding.
+std::string tick_label(double radians, bool degrees);
+
+}  // namespace iglic
