@@ -30,6 +30,7 @@ iglic_add_test(io_tests
   io/result_writer_test.cc
 )
 iglic_add_test(cli_tests
+  cli/bad_input_corpus_test.cc
   cli/classify_command_test.cc
 )
 

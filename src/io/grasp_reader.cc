@@ -1,5 +1,6 @@
 #include "io/grasp_reader.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -121,6 +122,20 @@ class RecordBuilder {
   std::array<bool, kFields.size()> present_{};
   std::string error_{};
 };
+
+// `key` as a step of a JSON path: `.psi1` for a plain name, otherwise `["..."]` quoted for
+// messages, so that a key holding a line break or invalid UTF-8 still prints on one line.
+std::string path_step(std::string_view key) {
+  const auto is_name_character = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           c == '_';
+  };
+  bool plain = !key.empty() && key.size() <= 40 && !(key.front() >= '0' && key.front() <= '9');
+  for (const char c : key) plain = plain && is_name_character(c);
+  std::string step(1, plain ? '.' : '[');
+  if (plain) return step.append(key);
+  return step.append(quote_for_message(key)).append(1, ']');
+}
 
 std::string place(std::string_view source_name, std::size_t line) {
   return std::string(source_name) + ":" + std::to_string(line);
@@ -359,7 +374,7 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
         state_ = State::in_record;
         return true;
       case State::record_value:
-        record_.fail(where_() + ": " + record_path() + key_ +
+        record_.fail(where_() + ": " + key_path() +
                      " must be a number or a string, not an object");
         state_ = State::in_record;
         depth_to_skip_ = 1;
@@ -412,7 +427,7 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
         }
         return invalid_setting("an array");
       case State::record_value:
-        record_.fail(where_() + ": " + record_path() + key_ +
+        record_.fail(where_() + ": " + key_path() +
                      " must be a number or a string, not an array");
         state_ = State::in_record;
         depth_to_skip_ = 1;
@@ -442,7 +457,7 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
     if (state_ == State::in_document) {
       key_ = key;
       if (key_ != "grasps" && key_ != "title" && key_ != "ratios" && key_ != "units") {
-        warn_once("$." + key_, "ignoring unknown key $." + key_ +
+        warn_once("$." + key_, "ignoring unknown key $" + path_step(key_) +
                                    " (known: grasps, title, ratios, units)");
         depth_to_skip_ = 0;
         state_ = State::skip_value;
@@ -456,23 +471,45 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
     key_ = key;
     state_ = State::record_value;
     if (!seen_keys_.insert(key_).second) {
-      record_.fail(where_() + ": " + record_path() + key_ + " appears twice");
+      record_.fail(where_() + ": " + key_path() + " appears twice");
     }
     return true;
   }
 
-  bool parse_error(std::size_t position, const std::string&,
+  bool parse_error(std::size_t position, const std::string& last_token,
                    const nlohmann::detail::exception& exception) override {
+    // In a JSON Lines record the parser's byte position is the column.
+    invalid_message_ = where_();
+    if (mode_ == Mode::line) invalid_message_.append(":").append(std::to_string(position));
+    invalid_message_.append(": ");
+    // A number too large for a double (id 406, "[json.exception.out_of_range.406] number
+    // overflow parsing '1e400'") is a bad value, worded as the CSV reader words it.
+    if (exception.id == 406) {
+      if (state_ == State::record_value) invalid_message_.append(key_path()).append(": ");
+      invalid_message_.append(
+          describe_number_error(last_token, NumberTextError::out_of_range, false));
+      return false;
+    }
     // nlohmann's text reads "[json.exception.parse_error.101] parse error at line 3,
     // column 7: syntax error ..."; keep the part after the position, ours comes first.
     std::string_view text = exception.what();
     if (const std::size_t colon = text.find(": "); colon != std::string_view::npos) {
       text.remove_prefix(colon + 2);
+    } else if (const std::size_t bracket = text.find("] "); bracket != std::string_view::npos) {
+      text.remove_prefix(bracket + 2);
     }
-    // In a JSON Lines record the parser's byte position is the column.
-    invalid_message_ = where_();
-    if (mode_ == Mode::line) invalid_message_.append(":").append(std::to_string(position));
-    invalid_message_.append(": invalid JSON: ").append(text);
+    invalid_message_.append("invalid JSON: ");
+    // The text quotes the input it stopped at, which need not be valid UTF-8.
+    constexpr std::string_view kHex = "0123456789abcdef";
+    const bool valid = is_valid_utf8(text);
+    for (const char c : text) {
+      const auto byte = static_cast<unsigned char>(c);
+      if (valid || byte < 0x80) {
+        invalid_message_ += c;
+      } else {
+        invalid_message_.append("\\x").append(1, kHex[byte >> 4]).append(1, kHex[byte & 0xF]);
+      }
+    }
     return false;
   }
 
@@ -517,6 +554,8 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
     path.pop_back();
     return path;
   }
+  // The path of the current key of a grasp record: "$.grasps[3].psi1".
+  std::string key_path() const { return record_path_without_dot() + path_step(key_); }
 
   bool skip_bad_grasp(std::string_view found) {
     RecordError error;
@@ -582,7 +621,7 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
   }
 
   void on_record_value(const Scalar& scalar) {
-    const std::string where_text = where_() + ": " + record_path() + key_;
+    const std::string where_text = where_() + ": " + key_path();
     const auto where = [&where_text] { return where_text; };
     const std::optional<Field> field = field_named(key_);
     if (!field) {
@@ -675,8 +714,10 @@ class ByteIterator {
 ReadOutcome read_json_document(LineReader& reader, std::string_view source_name,
                                GraspVisitor& visitor) {
   const auto where = [&reader, source_name] {
-    return std::string(source_name) + ":" + std::to_string(reader.line_number()) + ":" +
-           std::to_string(reader.column());
+    // Before the first byte (an empty input) the place is line 1, column 1.
+    return std::string(source_name) + ":" +
+           std::to_string(std::max<std::size_t>(reader.line_number(), 1)) + ":" +
+           std::to_string(std::max<std::size_t>(reader.column(), 1));
   };
   GraspSaxHandler handler(GraspSaxHandler::Mode::document, visitor, where);
   const bool complete = Json::sax_parse(ByteIterator(reader), ByteIterator(), &handler);
