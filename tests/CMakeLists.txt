@@ -32,6 +32,7 @@ iglic_add_test(io_tests
 iglic_add_test(cli_tests
   cli/bad_input_corpus_test.cc
   cli/classify_command_test.cc
+  cli/output_safety_test.cc
 )
 
 # The core must not see JSON, Cairo or CLI11: a stray include is a failing test.

@@ -28,6 +28,15 @@ extern "C" void remove_temporary_and_reraise(int signal_number) {
 }  // namespace
 
 AtomicFile::AtomicFile(std::string target_path) : target_path_(std::move(target_path)) {
+  // A target that exists but is not a regular file (/dev/null, /dev/full, /dev/stdout, a
+  // FIFO) is written to directly: renaming over it would replace the device or the link
+  // with a regular file.
+  struct stat target_status {};
+  if (::stat(target_path_.c_str(), &target_status) == 0 && !S_ISREG(target_status.st_mode)) {
+    fd_ = ::open(target_path_.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd_ < 0) error_ = "cannot write " + target_path_ + ": " + std::strerror(errno);
+    return;
+  }
   const std::size_t slash = target_path_.rfind('/');
   const std::string directory =
       slash == std::string::npos ? std::string() : target_path_.substr(0, slash + 1);
@@ -63,6 +72,11 @@ bool AtomicFile::commit() {
   const bool synced = ::fsync(fd_) == 0 || errno == EINVAL;  // EINVAL: not a regular file
   const int close_result = ::close(fd_);
   fd_ = -1;
+  if (temporary_path_.empty()) {  // written directly (see the constructor)
+    if (close_result == 0) return true;
+    error_ = "cannot write " + target_path_ + ": " + std::strerror(errno);
+    return false;
+  }
   if (!synced || close_result != 0 ||
       ::rename(temporary_path_.c_str(), target_path_.c_str()) != 0) {
     error_ = "cannot write " + target_path_ + ": " + std::strerror(errno);

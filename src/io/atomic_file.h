@@ -2,7 +2,8 @@
 // Output files that are never half-written: the data goes to a temporary file beside the
 // target, which replaces the target by rename(2) only once it is complete. A run that fails
 // or is interrupted (SIGINT, SIGTERM, SIGHUP) leaves an existing target as it was and
-// removes its temporary file.
+// removes its temporary file. A target that exists and is not a regular file (a device
+// such as /dev/null, a FIFO) cannot be replaced that way and is written to directly.
 
 #include <string>
 
