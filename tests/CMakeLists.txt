@@ -21,6 +21,7 @@ endfunction()
 
 iglic_add_test(core_tests
   core/angles_test.cc
+  core/boundary_tolerance_test.cc
   core/liftability_test.cc
   core/wrench_test.cc
 )
