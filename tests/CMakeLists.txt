@@ -36,6 +36,12 @@ iglic_add_test(cli_tests
   cli/output_safety_test.cc
 )
 
+# The chart: its data, its drawing, and the plot and chart commands.
+iglic_add_test(chart_tests core/chart_test.cc)
+iglic_add_test(render_tests render/chart_renderer_test.cc)
+target_link_libraries(render_tests PRIVATE iglic_render PkgConfig::Cairo)
+iglic_add_test(plot_tests cli/plot_command_test.cc)
+
 # The core must not see JSON, Cairo or CLI11: a stray include is a failing test.
 add_test(NAME core_includes_only_eigen
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/src/core

@@ -1,0 +1,241 @@
+// The chart as data (core/chart.h): curves C (15), region B4, ticks, markers and the note
+// of grasps outside the chart.
+
+#include "core/chart.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/angles.h"
+
+namespace iglic {
+namespace {
+
+constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
+
+// Eq. (15) written out again here, independently of the core.
+double notes_curve(double psi2, double ratio) {
+  return kPi + std::atan((std::sin(psi2) - ratio) / std::cos(psi2));
+}
+
+// True where (psi2, psi1) is inside the polygon (even-odd rule).
+bool inside_polygon(const std::vector<ChartPoint>& polygon, double psi2, double psi1) {
+  bool inside = false;
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const ChartPoint& a = polygon[i];
+    const ChartPoint& b = polygon[j];
+    if ((a.psi1 > psi1) != (b.psi1 > psi1) &&
+        psi2 < (b.psi2 - a.psi2) * (psi1 - a.psi1) / (b.psi1 - a.psi1) + a.psi2) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+const std::vector<double> kRatios{-3, -2, -1.01, -1, -0.99, -0.6, -0.3, 0, 0.3, 0.6, 0.99, 1,
+                                  1.01, 2, 3};
+
+// Every sampled point lies on C (15), and the points run from the left edge to the right.
+TEST(SampleCurve, PointsLieOnTheCurveLeftToRight) {
+  for (const double ratio : kRatios) {
+    const std::vector<ChartPoint> points = sample_curve(ratio);
+    ASSERT_GE(points.size(), 65U) << ratio;
+    EXPECT_EQ(points.front().psi2, -kHalfPi);
+    EXPECT_EQ(points.back().psi2, kHalfPi);
+    for (std::size_t i = 1; i + 1 < points.size(); ++i) {
+      EXPECT_LT(points[i - 1].psi2, points[i].psi2) << ratio;
+      EXPECT_NEAR(points[i].psi1, notes_curve(points[i].psi2, ratio), 16 * kEpsilon) << ratio;
+      EXPECT_GT(points[i].psi1, kHalfPi) << ratio;
+      EXPECT_LT(points[i].psi1, kPi + kHalfPi) << ratio;
+    }
+  }
+}
+
+// The ends are the exact limits of (15) at psi2 = +-pi/2: |r| > 1 turns back to the edge
+// it started from (r > 1 the bottom, r < -1 the top), r = +-1 ends at mid-edge.
+TEST(SampleCurve, EndsAtTheExactEdgeLimits) {
+  const double top = kPi + kHalfPi;
+  const double bottom = kHalfPi;
+  struct Case {
+    double ratio;
+    double left;
+    double right;
+  };
+  for (const Case& c : {Case{-2, top, top}, Case{-1, kPi, top}, Case{-0.6, bottom, top},
+                        Case{0, bottom, top}, Case{0.6, bottom, top}, Case{1, bottom, kPi},
+                        Case{2, bottom, bottom}}) {
+    const std::vector<ChartPoint> points = sample_curve(c.ratio);
+    EXPECT_EQ(points.front().psi1, c.left) << c.ratio;
+    EXPECT_EQ(points.back().psi1, c.right) << c.ratio;
+  }
+}
+
+// Between samples the straight segments stay within the tolerance of the curve, even where
+// it is steep near psi2 = +-pi/2, and no segment is longer than the longest step.
+TEST(SampleCurve, SegmentsFollowTheCurveEverywhere) {
+  constexpr double kTolerance = 1e-4;
+  constexpr double kLongestStep = 0.02;
+  for (const double ratio : kRatios) {
+    const std::vector<ChartPoint> points = sample_curve(ratio, kTolerance, kLongestStep);
+    for (std::size_t i = 1; i < points.size(); ++i) {
+      const ChartPoint& a = points[i - 1];
+      const ChartPoint& b = points[i];
+      EXPECT_LE(std::hypot(b.psi2 - a.psi2, b.psi1 - a.psi1), kLongestStep + 1e-12) << ratio;
+      for (const double t : {0.25, 0.5, 0.75}) {
+        const double psi2 = a.psi2 + t * (b.psi2 - a.psi2);
+        if (std::cos(psi2) <= 0.0) continue;
+        const double chord = a.psi1 + t * (b.psi1 - a.psi1);
+        // The midpoint test bounds the error at the quarter points by a little more.
+        EXPECT_NEAR(chord, notes_curve(psi2, ratio), 2 * kTolerance) << ratio << " at " << psi2;
+      }
+    }
+  }
+}
+
+// r = 0 is the diagonal psi1 = pi + psi2 (antipodal fingers).
+TEST(SampleCurve, ZeroRatioIsTheDiagonal) {
+  for (const ChartPoint& point : sample_curve(0.0)) {
+    EXPECT_NEAR(point.psi1, kPi + point.psi2, 8 * kEpsilon);
+  }
+}
+
+// Tick labels are fractions of pi with real Greek letters and minus signs, or degrees.
+TEST(TickLabel, FractionsOfPiOrDegrees) {
+  EXPECT_EQ(tick_label(-kHalfPi, false), "\u2212\u03c0/2");
+  EXPECT_EQ(tick_label(-0.25 * kPi, false), "\u2212\u03c0/4");
+  EXPECT_EQ(tick_label(0.0, false), "0");
+  EXPECT_EQ(tick_label(0.75 * kPi, false), "3\u03c0/4");
+  EXPECT_EQ(tick_label(kPi, false), "\u03c0");
+  EXPECT_EQ(tick_label(1.25 * kPi, false), "5\u03c0/4");
+  EXPECT_EQ(tick_label(1.5 * kPi, false), "3\u03c0/2");
+  EXPECT_EQ(tick_label(-0.25 * kPi, true), "\u221245\u00b0");
+  EXPECT_EQ(tick_label(1.5 * kPi, true), "270\u00b0");
+}
+
+// The axes carry the ticks of the brief: psi2 from -pi/2 to pi/2, psi1 from pi/2 to 3pi/2.
+TEST(ChartBuilder, TicksAtMultiplesOfQuarterPi) {
+  const Chart chart = ChartBuilder().finish({});
+  ASSERT_EQ(chart.psi2_ticks.size(), 5U);
+  ASSERT_EQ(chart.psi1_ticks.size(), 5U);
+  const char* psi2_labels[] = {"\u2212\u03c0/2", "\u2212\u03c0/4", "0", "\u03c0/4", "\u03c0/2"};
+  const char* psi1_labels[] = {"\u03c0/2", "3\u03c0/4", "\u03c0", "5\u03c0/4", "3\u03c0/2"};
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_NEAR(chart.psi2_ticks[i].position, -kHalfPi + 0.25 * kPi * static_cast<double>(i),
+                4 * kEpsilon);
+    EXPECT_EQ(chart.psi2_ticks[i].label, psi2_labels[i]);
+    EXPECT_NEAR(chart.psi1_ticks[i].position, kHalfPi + 0.25 * kPi * static_cast<double>(i),
+                8 * kEpsilon);
+    EXPECT_EQ(chart.psi1_ticks[i].label, psi1_labels[i]);
+  }
+}
+
+// The default family is the brief's nine ratios, each labelled with its r.
+TEST(ChartBuilder, DefaultFamilyIsLabelled) {
+  const Chart chart = ChartBuilder().finish({});
+  ASSERT_EQ(chart.family.size(), kDefaultRatios.size());
+  EXPECT_EQ(chart.family[2].labels.back(), "r = \u22120.6");
+  EXPECT_EQ(chart.family[4].labels.front(), "r = 0 (diagonal)");
+  for (const ChartCurve& curve : chart.family) {
+    for (const ChartPoint& anchor : curve.label_anchors) {
+      EXPECT_NEAR(anchor.psi1, notes_curve(anchor.psi2, curve.ratio), 16 * kEpsilon);
+    }
+  }
+}
+
+// Example (16), P1: a break4 marker at (psi2, psi1) = (-pi/4, pi), with its own curve C1.
+TEST(ChartBuilder, PaperExample16IsAMarkerWithItsCurve) {
+  ChartBuilder builder;
+  builder.add_grasp("P1", {kPi, -0.25 * kPi, -0.75, -0.5});
+  const Chart chart = std::move(builder).finish({});
+  ASSERT_EQ(chart.markers.size(), 1U);
+  EXPECT_EQ(chart.markers[0].outcome, Outcome::break4);
+  EXPECT_DOUBLE_EQ(chart.markers[0].at.psi2, -0.25 * kPi);
+  EXPECT_DOUBLE_EQ(chart.markers[0].at.psi1, kPi);
+  EXPECT_EQ(chart.markers[0].name, "P1");
+  ASSERT_EQ(chart.grasp_curves.size(), 1U);
+  EXPECT_EQ(chart.grasp_curves[0].curve.ratio, -0.75);
+  EXPECT_EQ(chart.grasp_curves[0].outcome, Outcome::break4);
+  // P1 is just below C1 (NOTES.md table: C1 at psi2 = -pi/4 is psi1 = 3.202179).
+  EXPECT_NEAR(notes_curve(-0.25 * kPi, -0.75), 3.202179, 1e-6);
+}
+
+// Grasps outside the chart are not dropped: they are counted and the first ones listed.
+TEST(ChartBuilder, GraspsOutsideTheChartAreListed) {
+  ChartBuilder builder;
+  for (int i = 0; i < 10; ++i) builder.add_grasp("", {kPi / 3, 0.0, 0.5, std::nullopt});
+  builder.add_grasp("inside", {kPi, 0.0, 0.0, std::nullopt});
+  const Chart chart = std::move(builder).finish({});
+  EXPECT_EQ(chart.slide_count, 10U);
+  ASSERT_EQ(chart.slides.size(), kMaxListedSlides);
+  EXPECT_EQ(chart.slides[0].name, "grasp 1");
+  EXPECT_EQ(chart.slides[0].position, "\u03c8\u2081 = 1.047, \u03c8\u2082 = 0");
+  EXPECT_EQ(chart.markers.size(), 1U);
+  EXPECT_EQ(chart.grasp_count, 11U);
+  EXPECT_EQ(chart.outcome_counts[static_cast<std::size_t>(Outcome::slide)], 10U);
+  EXPECT_EQ(chart.outcome_counts[static_cast<std::size_t>(Outcome::jam)], 1U);
+}
+
+// A crowded chart drops the names beyond kMaxLabelledMarkers and the grasps' own curves
+// beyond kMaxGraspCurves distinct ratios.
+TEST(ChartBuilder, CrowdedChartsDropNamesAndCurves) {
+  ChartBuilder few;
+  for (std::size_t i = 0; i < kMaxLabelledMarkers; ++i) {
+    few.add_grasp("g", {kPi, 0.1, static_cast<double>(i % kMaxGraspCurves), std::nullopt});
+  }
+  const Chart few_chart = std::move(few).finish({});
+  EXPECT_TRUE(few_chart.labelled_markers);
+  EXPECT_EQ(few_chart.density, MarkerDensity::few);
+  EXPECT_EQ(few_chart.grasp_curves.size(), kMaxGraspCurves);
+  EXPECT_FALSE(few_chart.grasp_curves_omitted);
+
+  ChartBuilder many;
+  for (std::size_t i = 0; i <= kMaxLabelledMarkers; ++i) {
+    many.add_grasp("g", {kPi, 0.1, static_cast<double>(i), std::nullopt});
+  }
+  const Chart many_chart = std::move(many).finish({});
+  EXPECT_FALSE(many_chart.labelled_markers);
+  EXPECT_EQ(many_chart.density, MarkerDensity::many);
+  for (const ChartMarker& marker : many_chart.markers) EXPECT_EQ(marker.name, "");
+  EXPECT_TRUE(many_chart.grasp_curves.empty());
+  EXPECT_TRUE(many_chart.grasp_curves_omitted);
+}
+
+// A grasp curve takes its grasps' outcome, or none when they differ.
+TEST(ChartBuilder, GraspCurveOutcomeIsSharedOrNone) {
+  ChartBuilder builder;
+  builder.add_grasp("jam", {kPi, 0.0, 0.0, std::nullopt});
+  builder.add_grasp("left", {0.75 * kPi, 0.0, 0.5, -0.2});
+  builder.add_grasp("right", {0.75 * kPi, 0.0, 0.5, -0.8});
+  const Chart chart = std::move(builder).finish({});
+  ASSERT_EQ(chart.grasp_curves.size(), 2U);
+  EXPECT_EQ(chart.grasp_curves[0].outcome, Outcome::jam);
+  EXPECT_EQ(chart.grasp_curves[1].outcome, std::nullopt);
+}
+
+// Region B4 is the part of the chart below C: its polygon agrees with the core's classify
+// (n24 < 0, Eq. (14)-(15)) on a grid of grasps, and B3 holds exactly when r > 0 (12).
+TEST(ChartBuilder, ShadedRegionAgreesWithClassify) {
+  for (const double ratio : {-2.0, -0.6, 0.0, 0.7, 1.0, 2.0}) {
+    ChartOptions options;
+    options.shaded_ratio = ratio;
+    const Chart chart = ChartBuilder().finish(options);
+    ASSERT_TRUE(chart.shaded);
+    EXPECT_EQ(chart.shaded->b3_holds, ratio > 0.0) << ratio;
+    for (int i = 1; i < 40; ++i) {
+      for (int j = 1; j < 40; ++j) {
+        const double psi2 = -kHalfPi + kPi * (i + 0.37) / 40.0;
+        const double psi1 = kHalfPi + kPi * (j + 0.41) / 40.0;
+        const LiftabilityResult result = classify({psi1, psi2, ratio, std::nullopt});
+        // Far enough from C that the polygon's chords cannot decide differently.
+        if (std::abs(psi1 - notes_curve(psi2, ratio)) < 1e-3) continue;
+        EXPECT_EQ(inside_polygon(chart.shaded->polygon, psi2, psi1), result.in_b4)
+            << "r = " << ratio << " at (" << psi2 << ", " << psi1 << ")";
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace iglic
