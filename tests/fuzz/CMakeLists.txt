@@ -18,9 +18,9 @@ if(NOT IGLIC_SANITIZE)
   foreach(library iglic_core iglic_io)
     target_compile_options(${library} PRIVATE -fsanitize=${iglic_sanitizers}
                            -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    # Whatever links the instrumented libraries (iglic, the tests) needs the runtimes too.
+    target_link_options(${library} INTERFACE -fsanitize=${iglic_sanitizers})
   endforeach()
-  # The iglic binary links the instrumented libraries, so it needs the runtimes too.
-  target_link_options(iglic PRIVATE -fsanitize=${iglic_sanitizers})
 endif()
 
 function(iglic_add_fuzz_target name)
