@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
   try {
     CLI::App app{
         "iglic: will a frictionless object squeezed on a support lift, jam or slide, and which "
-        "support contact breaks first? (Trinkle and Paul's Initial Grasp Liftability Chart)"};
+        "support contact breaks first? (Trinkle and Paul's Initial Grasp Liftability Chart)",
+        "iglic"};
     app.set_version_flag("--version", "iglic " IGLIC_VERSION);
     app.require_subcommand(1);
     app.footer(

@@ -26,6 +26,7 @@ iglic_add_test(core_tests
   core/wrench_test.cc
 )
 iglic_add_test(io_tests
+  io/explain_test.cc
   io/number_text_test.cc
   io/grasp_reader_test.cc
   io/result_writer_test.cc

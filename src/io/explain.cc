@@ -55,8 +55,10 @@ std::string explain_classification(const GraspInput& input, const LiftabilityRes
   text += "3. P = (psi2, psi1) = (" + number(result.psi2) + ", " + number(result.psi1) + ").\n";
   if (result.outcome == Outcome::slide) {
     text += "4. P lies outside the chart (it needs psi1 in (pi/2, 3pi/2) and psi2 in (-pi/2, "
-            "pi/2)): the fingers cannot balance each other along the support, so squeezing "
-            "slides the object away.\n";
+            "pi/2)): finger 1 must push toward -x and finger 2 toward +x for their pushes to "
+            "balance along the frictionless support, so squeezing slides the object away. (With "
+            "both fingers on the other sides, name them the other way round: finger 1 is the "
+            "one pushing toward -x, and t2/t3 changes with the labels.)\n";
     text += "outcome: slide\n";
     return text;
   }
@@ -102,7 +104,7 @@ std::string explain_classification(const GraspInput& input, const LiftabilityRes
       break;
     case Outcome::break3or4:
       text += "6. P lies below C, which lies below the diagonal: in B3 and B4. Which contact "
-              "breaks first depends on t_g/t3 (Eq. 8), which was not given (--tg-ratio).\n";
+              "breaks first depends on t_g/t3 (Eq. 8), which was not given (tg_ratio).\n";
       break;
     case Outcome::slide:
       break;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace iglic {
 namespace {
 
@@ -29,6 +31,14 @@ TEST(NormalizeToMinusPiPi, MapsMinusPiToPi) {
   EXPECT_EQ(normalize_to_minus_pi_pi(-kPi / 4), -kPi / 4);
   EXPECT_NEAR(normalize_to_minus_pi_pi(kTwoPi - kPi / 4), -kPi / 4, 1e-15);
   EXPECT_NEAR(normalize_to_minus_pi_pi(3 * kHalfPi), -kHalfPi, 1e-15);
+}
+
+// Zero comes out as +0, never -0, so that it prints as "0" in every output format.
+TEST(Normalize, ZeroIsPositive) {
+  EXPECT_FALSE(std::signbit(normalize_to_zero_two_pi(-0.0)));
+  EXPECT_FALSE(std::signbit(normalize_to_zero_two_pi(-kTwoPi)));
+  EXPECT_FALSE(std::signbit(normalize_to_minus_pi_pi(-0.0)));
+  EXPECT_FALSE(std::signbit(normalize_to_minus_pi_pi(-kTwoPi)));
 }
 
 }  // namespace

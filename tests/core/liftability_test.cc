@@ -119,6 +119,28 @@ TEST(Classify, EqualLiftoffForcesBreakBoth) {
   EXPECT_EQ(result.outcome, Outcome::break34);
 }
 
+// break34 means liftoff forces equal within a relative 1e-9, no more and no less: rho_g is
+// moved off the special value so the two forces differ by about 5e-10 and 2e-9.
+TEST(Classify, BothAtOnceHoldsWithinTheEqualLiftoffTolerance) {
+  const double psi1 = 5 * kPi / 6, psi2 = 0.0, ratio = 0.5;
+  const double n23 = -ratio;
+  const double n24 = ratio + std::sin(psi1 - psi2) / std::cos(psi1);
+  const double rho_g = -n23 / (n23 + n24);
+  bool saw_inside = false, saw_outside = false;
+  for (const double shift : {5.8e-11, -5.8e-11, 2.4e-10, -2.4e-10}) {
+    const LiftabilityResult result = classify(grasp(psi1, psi2, ratio, rho_g + shift));
+    const double a3 = *result.c2_breaking_3, a4 = *result.c2_breaking_4;
+    const double relative = std::abs(a3 - a4) / std::max(a3, a4);
+    const bool inside = relative <= 1e-9;
+    EXPECT_EQ(result.outcome == Outcome::break34, inside) << shift << " " << relative;
+    if (!inside) {
+      EXPECT_EQ(result.outcome, a3 < a4 ? Outcome::break3 : Outcome::break4);
+    }
+    (inside ? saw_inside : saw_outside) = true;
+  }
+  EXPECT_TRUE(saw_inside && saw_outside);
+}
+
 // Angles count modulo 2pi: adding whole turns changes nothing but the last bits.
 TEST(Classify, AnglesAreTakenModuloTwoPi) {
   const LiftabilityResult base = classify(grasp(7 * kPi / 6, kPi / 4, 0.7, -0.5));

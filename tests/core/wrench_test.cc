@@ -30,8 +30,8 @@ struct RandomGrasps {
   }
 };
 
-// The independent computation: force magnitudes c with W c = -w, for a given c2 and with
-// contact `zero` (3 or 4, 1-based) set to zero, solved directly from equilibrium (1).
+// The independent computation: the force magnitudes c1, c3, c4 that hold W c = -w for a
+// given finger-2 force c2, solved directly from equilibrium (1) by LU decomposition.
 Eigen::Vector4d equilibrium_with_c2(const GraspConfiguration& grasp, double c2) {
   const auto contacts = two_finger_contacts(grasp);
   const Eigen::Matrix<double, 3, Eigen::Dynamic> wrench = wrench_matrix(contacts);
