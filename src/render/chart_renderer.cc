@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <ctime>
@@ -454,7 +455,7 @@ class ChartPainter {
                                                 {cx - 0.5 * width, cy + s + 11}};
       for (int step = 1; step <= 6; ++step) {
         for (const double sign : {1.0, -1.0}) {
-          const double dy = sign * step * 15.0;
+          const double dy = sign * step * 17.0;
           places.push_back({cx + s, middle + dy});
           places.push_back({cx - s - width, middle + dy});
         }
@@ -756,7 +757,7 @@ void png_no_flush(png_structp) {}
 // libpng reports errors by longjmp back here; this frame holds nothing that needs
 // destroying.
 bool write_png_rows(png_structp png, png_infop info, std::string& out, png_uint_32 width,
-                    png_uint_32 height, png_bytepp row_pointers) {
+                    png_uint_32 height, png_bytepp row_pointers, bool bgrx_rows) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_write_fn(png, &out, png_append, png_no_flush);
   png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
@@ -766,6 +767,10 @@ bool write_png_rows(png_structp png, png_infop info, std::string& out, png_uint_
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_set_compression_level(png, 3);
   png_write_info(png, info);
+  if (bgrx_rows) {
+    png_set_bgr(png);
+    png_set_filler(png, 0, PNG_FILLER_AFTER);
+  }
   png_write_image(png, row_pointers);
   png_write_end(png, info);
   return true;
@@ -776,19 +781,27 @@ std::string encode_png(cairo_surface_t* surface) {
   const int width = cairo_image_surface_get_width(surface);
   const int height = cairo_image_surface_get_height(surface);
   const int stride = cairo_image_surface_get_stride(surface);
-  const unsigned char* data = cairo_image_surface_get_data(surface);
-  const auto row_bytes = static_cast<std::size_t>(width) * 3;
-  std::vector<unsigned char> rgb(row_bytes * static_cast<std::size_t>(height));
+  unsigned char* data = cairo_image_surface_get_data(surface);
+  // Each pixel is a native-endian 0x00RRGGBB word. On a little-endian machine its bytes
+  // are B, G, R, unused, which libpng turns into RGB itself (png_set_bgr, png_set_filler),
+  // so the rows go out straight from the surface; elsewhere they are copied to RGB first.
+  std::vector<unsigned char> rgb;
   std::vector<png_bytep> rows(static_cast<std::size_t>(height));
-  for (int row = 0; row < height; ++row) {
-    const auto* pixels = reinterpret_cast<const std::uint32_t*>(data + row * stride);
-    unsigned char* target = rgb.data() + row_bytes * static_cast<std::size_t>(row);
-    rows[static_cast<std::size_t>(row)] = target;
-    for (int column = 0; column < width; ++column) {
-      const std::uint32_t pixel = pixels[column];  // 0x00RRGGBB in native byte order
-      *target++ = static_cast<unsigned char>(pixel >> 16);
-      *target++ = static_cast<unsigned char>(pixel >> 8);
-      *target++ = static_cast<unsigned char>(pixel);
+  constexpr bool kLittleEndian = std::endian::native == std::endian::little;
+  if constexpr (kLittleEndian) {
+    for (int row = 0; row < height; ++row) rows[static_cast<std::size_t>(row)] = data + row * stride;
+  } else {
+    const auto row_bytes = static_cast<std::size_t>(width) * 3;
+    rgb.resize(row_bytes * static_cast<std::size_t>(height));
+    for (int row = 0; row < height; ++row) {
+      const auto* pixels = reinterpret_cast<const std::uint32_t*>(data + row * stride);
+      unsigned char* target = rgb.data() + row_bytes * static_cast<std::size_t>(row);
+      rows[static_cast<std::size_t>(row)] = target;
+      for (int column = 0; column < width; ++column) {
+        *target++ = static_cast<unsigned char>(pixels[column] >> 16);
+        *target++ = static_cast<unsigned char>(pixels[column] >> 8);
+        *target++ = static_cast<unsigned char>(pixels[column]);
+      }
     }
   }
   std::string out;
@@ -797,7 +810,8 @@ std::string encode_png(cairo_surface_t* surface) {
   png_infop info = png_create_info_struct(png);
   const bool written = info != nullptr &&
                        write_png_rows(png, info, out, static_cast<png_uint_32>(width),
-                                      static_cast<png_uint_32>(height), rows.data());
+                                      static_cast<png_uint_32>(height), rows.data(),
+                                      kLittleEndian);
   png_destroy_write_struct(&png, &info);
   if (!written) out.clear();
   return out;

@@ -170,6 +170,37 @@ TEST(RenderChart, PngHasThePageSizeTimesScale) {
   EXPECT_EQ(be32(20), 720U);
 }
 
+// The PNG file holds exactly the pixels drawn: decoded, it equals the image in memory.
+TEST(RenderChart, PngHoldsExactlyThePixelsDrawn) {
+  const Chart chart = paper_grasps_chart();
+  const RenderResult png = render_chart(chart, {}, ImageFormat::png);
+  ASSERT_EQ(png.error, "");
+  struct Reader {
+    const std::string* bytes;
+    std::size_t at;
+  } reader{&png.bytes, 0};
+  cairo_surface_t* surface = cairo_image_surface_create_from_png_stream(
+      [](void* closure, unsigned char* data, unsigned int length) {
+        auto* r = static_cast<Reader*>(closure);
+        if (r->at + length > r->bytes->size()) return CAIRO_STATUS_READ_ERROR;
+        std::copy_n(r->bytes->data() + r->at, length, data);
+        r->at += length;
+        return CAIRO_STATUS_SUCCESS;
+      },
+      &reader);
+  ASSERT_EQ(cairo_surface_status(surface), CAIRO_STATUS_SUCCESS);
+  const RenderedImage image = render_image(chart, {});
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  int different = 0;
+  for (int y = 0; y < image.height; ++y) {
+    const auto* row = reinterpret_cast<const std::uint32_t*>(data + y * stride);
+    for (int x = 0; x < image.width; ++x) different += (row[x] & 0xffffffU) != pixel(image, x, y);
+  }
+  cairo_surface_destroy(surface);
+  EXPECT_EQ(different, 0);
+}
+
 // Runs a shell command; returns its exit status and puts its standard output in `output`.
 int run_command(const std::string& command, std::string& output) {
   output.clear();
