@@ -20,6 +20,7 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(Fontconfig REQUIRED IMPORTED_TARGET fontconfig)
 
 # Warnings for our own targets only.
 add_library(iglic_warnings INTERFACE)
@@ -60,7 +61,7 @@ add_library(iglic_render STATIC
   src/render/chart_renderer.cc
 )
 target_link_libraries(iglic_render PUBLIC iglic_core PRIVATE PkgConfig::Cairo PkgConfig::PNG
-                      iglic_warnings)
+                      PkgConfig::Fontconfig iglic_warnings)
 
 # The command line.
 add_executable(iglic

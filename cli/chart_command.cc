@@ -125,6 +125,7 @@ int write_chart(const Chart& chart, const ChartOutputOptions& options,
   page.scale = options.scale;
   page.document_time = document_time();
   const render::RenderResult rendered = render::render_chart(chart, page, destination.format);
+  render::release_process_caches();  // one chart per run
   if (!rendered.error.empty()) {
     print_chart_error("cannot draw the chart: " + rendered.error);
     return kInternalError;
@@ -134,6 +135,8 @@ int write_chart(const Chart& chart, const ChartOutputOptions& options,
   sink.buffer() = rendered.bytes;
   sink.flush();
   if (sink.failed()) {
+    // As classify: a reader that closed the pipe has all it wanted (`| head -c 8`).
+    if (sink.pipe_closed() && !file) return kSuccess;
     print_chart_error("cannot write " + name + ": " + std::strerror(sink.write_errno()));
     return kFileError;
   }

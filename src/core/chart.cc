@@ -11,7 +11,6 @@ namespace iglic {
 namespace {
 
 constexpr std::string_view kMinus = "\u2212";  // U+2212 MINUS SIGN
-constexpr std::size_t kMaxManyMarkers = 2000;
 
 // `text` with each ASCII hyphen-minus replaced by a real minus sign.
 std::string with_minus_signs(std::string_view text) {
@@ -194,7 +193,7 @@ Chart ChartBuilder::finish(const ChartOptions& options) && {
 
   const std::size_t inside = chart_.markers.size();
   chart_.density = inside <= kMaxLabelledMarkers ? MarkerDensity::few
-                   : inside <= kMaxManyMarkers   ? MarkerDensity::many
+                   : inside <= kMaxSmallMarkers   ? MarkerDensity::many
                                                  : MarkerDensity::crowd;
   chart_.labelled_markers = inside <= kMaxLabelledMarkers;
   if (!chart_.labelled_markers) {

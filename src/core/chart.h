@@ -38,6 +38,9 @@ inline constexpr std::array<double, 9> kDefaultRatios{-2, -1, -0.6, -0.3, 0, 0.3
 
 /// Inside-chart grasps up to which each marker carries its name.
 inline constexpr std::size_t kMaxLabelledMarkers = 30;
+/// Inside-chart grasps up to which markers are drawn small but whole (MarkerDensity::many);
+/// beyond, they are dots.
+inline constexpr std::size_t kMaxSmallMarkers = 2000;
 /// Distinct ratios among the grasps up to which each grasp's own curve C is drawn.
 inline constexpr std::size_t kMaxGraspCurves = 6;
 /// Grasps outside the chart named in the chart's note; the rest are counted.
@@ -71,7 +74,7 @@ struct ChartTick {
 /// How a grasp's marker is drawn: crowded charts get smaller markers.
 enum class MarkerDensity {
   few,    ///< Up to kMaxLabelledMarkers: full-size markers with names.
-  many,   ///< Up to 2,000: smaller markers, no names.
+  many,   ///< Up to kMaxSmallMarkers: smaller markers, no names.
   crowd,  ///< More: dots.
 };
 

@@ -3,6 +3,7 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
+#include <fontconfig/fontconfig.h>
 #include <png.h>
 
 #include <algorithm>
@@ -929,6 +930,12 @@ RenderResult render_chart(const Chart& chart, const PageOptions& page, ImageForm
     result.error = cairo_status_to_string(cairo_surface_status(surface.get()));
   }
   return result;
+}
+
+void release_process_caches() {
+  // Cairo first, since it holds fontconfig patterns; then fontconfig's own configuration.
+  cairo_debug_reset_static_data();
+  FcFini();
 }
 
 RenderedImage render_image(const Chart& chart, const PageOptions& page) {

@@ -78,4 +78,9 @@ struct RenderedImage {
 };
 RenderedImage render_image(const Chart& chart, const PageOptions& page);
 
+/// Releases the font caches that Cairo keeps for the whole process, so that a leak checker
+/// sees a clean exit. Call once no more drawing will be done; drawing after it works but
+/// loads the fonts again.
+void release_process_caches();
+
 }  // namespace iglic::render

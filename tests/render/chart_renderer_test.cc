@@ -282,5 +282,14 @@ TEST(ImageFormat, FromPathAndName) {
   EXPECT_EQ(image_format_from_name("gif"), std::nullopt);
 }
 
+// Releases Cairo's and fontconfig's caches after the last test, so that a leak checker
+// sees only what the renderer itself might leak.
+class ReleaseCaches : public ::testing::Environment {
+ public:
+  void TearDown() override { release_process_caches(); }
+};
+const ::testing::Environment* const kReleaseCaches =
+    ::testing::AddGlobalTestEnvironment(new ReleaseCaches);
+
 }  // namespace
 }  // namespace iglic::render
