@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake g++ make pkg-config
-  libeigen3-dev libcairo2-dev libcli11-dev nlohmann-json3-dev
+  libeigen3-dev libcairo2-dev libpng-dev libfontconfig-dev libcli11-dev nlohmann-json3-dev
   googletest libgtest-dev libbenchmark-dev
   fonts-dejavu-core
   librsvg2-bin poppler-utils libxml2-utils   # the tests check SVG and PDF output with these
