@@ -61,7 +61,10 @@ LineReader::Status LineReader::next_line(std::string_view& line) {
       const std::size_t stop = static_cast<std::size_t>(static_cast<const char*>(newline) -
                                                         buffer_.data());
       std::size_t length = stop - begin_;
-      if (length > kLongestLine) return Status::too_long;
+      if (length > kLongestLine) {
+        ++line_number_;
+        return Status::too_long;
+      }
       if (length > 0 && buffer_[begin_ + length - 1] == '\r') --length;
       line = std::string_view(buffer_.data() + begin_, length);
       begin_ = stop + 1;
@@ -88,17 +91,10 @@ LineReader::Status LineReader::next_line(std::string_view& line) {
   }
 }
 
-int LineReader::next_byte() {
+int LineReader::next_byte_after_refill() {
   if (!started_) skip_byte_order_mark();
   if (begin_ == end_ && !fill()) return -1;
-  const unsigned char byte = static_cast<unsigned char>(buffer_[begin_++]);
-  if (byte_started_line_) {
-    ++line_number_;
-    column_ = 0;
-  }
-  ++column_;
-  byte_started_line_ = byte == '\n';
-  return byte;
+  return next_byte();
 }
 
 bool OutputSink::flush() {

@@ -30,7 +30,18 @@ class LineReader {
 
   /// The next byte, for parsers that read characters rather than lines; -1 at the end
   /// (or on a read error, reported by read_failed()).
-  int next_byte();
+  int next_byte() {
+    // Inline: a JSON document is read one byte at a time.
+    if (begin_ == end_ || !started_) return next_byte_after_refill();
+    const unsigned char byte = static_cast<unsigned char>(buffer_[begin_++]);
+    if (byte_started_line_) {
+      ++line_number_;
+      column_ = 0;
+    }
+    ++column_;
+    byte_started_line_ = byte == '\n';
+    return byte;
+  }
 
   /// 1-based number of the line last returned (or the line next_byte() is in).
   std::size_t line_number() const { return line_number_; }
@@ -41,6 +52,7 @@ class LineReader {
 
  private:
   bool fill();  // false at end of input or on error
+  int next_byte_after_refill();
   void skip_byte_order_mark();
 
   int fd_;
