@@ -16,6 +16,9 @@
 int main(int argc, char** argv) {
   // A closed output pipe is reported by write(2) as EPIPE and handled where we write.
   std::signal(SIGPIPE, SIG_IGN);
+  // Likewise a file-size limit: write(2) fails with EFBIG, reported as exit status 3, and
+  // the temporary output file is removed, instead of the process being killed.
+  std::signal(SIGXFSZ, SIG_IGN);
   iglic::io::remove_temporary_files_on_signals();
 
   try {

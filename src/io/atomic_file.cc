@@ -37,11 +37,20 @@ AtomicFile::AtomicFile(std::string target_path) : target_path_(std::move(target_
     if (fd_ < 0) error_ = "cannot write " + target_path_ + ": " + std::strerror(errno);
     return;
   }
-  const std::size_t slash = target_path_.rfind('/');
+  // A symbolic link to a file: replace the file it points to and keep the link.
+  replaced_path_ = target_path_;
+  struct stat link_status {};
+  if (::lstat(target_path_.c_str(), &link_status) == 0 && S_ISLNK(link_status.st_mode)) {
+    if (char* resolved = ::realpath(target_path_.c_str(), nullptr)) {
+      replaced_path_ = resolved;
+      std::free(resolved);
+    }
+  }
+  const std::size_t slash = replaced_path_.rfind('/');
   const std::string directory =
-      slash == std::string::npos ? std::string() : target_path_.substr(0, slash + 1);
+      slash == std::string::npos ? std::string() : replaced_path_.substr(0, slash + 1);
   const std::string base =
-      slash == std::string::npos ? target_path_ : target_path_.substr(slash + 1);
+      slash == std::string::npos ? replaced_path_ : replaced_path_.substr(slash + 1);
   std::vector<char> name(directory.begin(), directory.end());
   const std::string pattern = "." + base + ".tmp-XXXXXX";
   name.insert(name.end(), pattern.begin(), pattern.end());
@@ -53,10 +62,16 @@ AtomicFile::AtomicFile(std::string target_path) : target_path_(std::move(target_
   }
   temporary_path_ = name.data();
   g_live_temporary.store(temporary_path_.c_str());
-  // mkstemp makes the file private (0600); an output file gets the usual 0666 & ~umask.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd_, 0666 & ~mask);
+  // mkstemp makes the file private (0600). A replaced file keeps its mode; a new one gets
+  // the usual 0666 & ~umask.
+  struct stat existing {};
+  if (::stat(replaced_path_.c_str(), &existing) == 0) {
+    ::fchmod(fd_, existing.st_mode & 07777);
+  } else {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::fchmod(fd_, 0666 & ~mask);
+  }
 }
 
 AtomicFile::~AtomicFile() {
@@ -78,7 +93,7 @@ bool AtomicFile::commit() {
     return false;
   }
   if (!synced || close_result != 0 ||
-      ::rename(temporary_path_.c_str(), target_path_.c_str()) != 0) {
+      ::rename(temporary_path_.c_str(), replaced_path_.c_str()) != 0) {
     error_ = "cannot write " + target_path_ + ": " + std::strerror(errno);
     return false;
   }

@@ -3,7 +3,9 @@
 // target, which replaces the target by rename(2) only once it is complete. A run that fails
 // or is interrupted (SIGINT, SIGTERM, SIGHUP) leaves an existing target as it was and
 // removes its temporary file. A target that exists and is not a regular file (a device
-// such as /dev/null, a FIFO) cannot be replaced that way and is written to directly.
+// such as /dev/null, a FIFO) cannot be replaced that way and is written to directly; a
+// symbolic link keeps pointing where it did, at the replaced file, and a replaced file
+// keeps its permissions.
 
 #include <string>
 
@@ -27,7 +29,8 @@ class AtomicFile {
   bool commit();
 
  private:
-  std::string target_path_;
+  std::string target_path_;    // as given, for messages
+  std::string replaced_path_;  // the file renamed over: the target, or where its link points
   std::string temporary_path_;
   int fd_{-1};
   std::string error_;
