@@ -33,12 +33,14 @@ class ClassifyingVisitor : public io::GraspVisitor {
   }
   bool on_record_error(const io::RecordError& error) override {
     had_bad_record_ = true;
+    sink_.flush();  // the rows before the bad one come out before its message
     print_error(error.message);
     if (!keep_going_) return false;
     writer_.write_error(error);
     return !sink_.failed();
   }
   void on_warning(std::string_view message) override {
+    sink_.flush();
     std::cerr << "iglic: warning: " << message << '\n';
   }
   bool had_bad_record() const { return had_bad_record_; }
@@ -191,6 +193,7 @@ int classify_stream(const ClassifyOptions& options) {
   writer->end();
   if (!from_stdin) ::close(input_fd);
 
+  sink.flush();  // what was written comes out before any message about the input
   int status = visitor.had_bad_record() ? kBadInputData : kSuccess;
   bool complete = !visitor.had_bad_record() || options.keep_going;
   switch (outcome.kind) {
