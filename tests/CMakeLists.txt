@@ -26,10 +26,12 @@ iglic_add_test(core_tests
   core/wrench_test.cc
 )
 iglic_add_test(io_tests
+  io/atomic_file_test.cc
   io/explain_test.cc
   io/number_text_test.cc
   io/grasp_reader_test.cc
   io/result_writer_test.cc
+  io/streams_test.cc
 )
 iglic_add_test(cli_tests
   cli/bad_input_corpus_test.cc

@@ -7,6 +7,7 @@
 #include <functional>
 #include <iterator>
 #include <set>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -143,23 +144,29 @@ std::string place(std::string_view source_name, std::size_t line) {
 
 // ---- CSV -------------------------------------------------------------------------------
 
-// Splits a CSV line into cells, with RFC 4180 quoting inside one line. Unquoted cells are
-// views of `line`; quoted ones are unescaped into `storage`, reserved up front so that the
-// views into it stay valid. Returns false on an unterminated or misplaced quote.
-bool split_csv_line(std::string_view line, std::vector<std::string_view>& cells,
-                    std::string& storage) {
+// Splits a CSV record into cells, with RFC 4180 quoting; blanks around a quoted cell are
+// allowed. Unquoted cells are views of `record`; quoted ones are unescaped into `storage`,
+// reserved up front so that the views into it stay valid.
+enum class CsvSplit { ok, unterminated_quote, misplaced_quote };
+
+CsvSplit split_csv_line(std::string_view record, std::vector<std::string_view>& cells,
+                        std::string& storage) {
   cells.clear();
   storage.clear();
-  storage.reserve(line.size());
+  storage.reserve(record.size());
+  const auto skip_blanks = [&record](std::size_t i) {
+    while (i < record.size() && (record[i] == ' ' || record[i] == '\t')) ++i;
+    return i;
+  };
   std::size_t i = 0;
   while (true) {
-    if (i < line.size() && line[i] == '"') {
+    if (const std::size_t first = skip_blanks(i); first < record.size() && record[first] == '"') {
       const std::size_t start = storage.size();
-      ++i;
+      i = first + 1;
       while (true) {
-        if (i >= line.size()) return false;
-        if (line[i] == '"') {
-          if (i + 1 < line.size() && line[i + 1] == '"') {
+        if (i >= record.size()) return CsvSplit::unterminated_quote;
+        if (record[i] == '"') {
+          if (i + 1 < record.size() && record[i + 1] == '"') {
             storage += '"';
             i += 2;
             continue;
@@ -167,19 +174,20 @@ bool split_csv_line(std::string_view line, std::vector<std::string_view>& cells,
           ++i;
           break;
         }
-        storage += line[i++];
+        storage += record[i++];
       }
       cells.emplace_back(storage.data() + start, storage.size() - start);
-      if (i < line.size() && line[i] != ',') return false;
+      i = skip_blanks(i);
+      if (i < record.size() && record[i] != ',') return CsvSplit::misplaced_quote;
     } else {
-      const std::size_t comma = line.find(',', i);
-      const std::size_t stop = comma == std::string_view::npos ? line.size() : comma;
-      const std::string_view cell = line.substr(i, stop - i);
-      if (cell.find('"') != std::string_view::npos) return false;
+      const std::size_t comma = record.find(',', i);
+      const std::size_t stop = comma == std::string_view::npos ? record.size() : comma;
+      const std::string_view cell = record.substr(i, stop - i);
+      if (cell.find('"') != std::string_view::npos) return CsvSplit::misplaced_quote;
       cells.push_back(cell);
       i = stop;
     }
-    if (i >= line.size()) return true;
+    if (i >= record.size()) return CsvSplit::ok;
     ++i;  // past the comma
   }
 }
@@ -224,8 +232,11 @@ ReadOutcome read_csv(LineReader& reader, std::string_view source_name,
   }
   if (status != LineReader::Status::line) return read_failure(status);
   const std::string header_place = place(source_name, reader.line_number());
-  if (!split_csv_line(line, cells, storage)) {
-    return {ReadOutcome::Kind::invalid, header_place + ": header row has a misplaced quote"};
+  if (const CsvSplit split = split_csv_line(line, cells, storage); split != CsvSplit::ok) {
+    return {ReadOutcome::Kind::invalid,
+            header_place + (split == CsvSplit::misplaced_quote
+                                ? ": header row has a misplaced quote"
+                                : ": header row has an unterminated quote")};
   }
   constexpr std::size_t kIgnored = static_cast<std::size_t>(-1);
   std::vector<std::size_t> column_field(cells.size(), kIgnored);
@@ -264,15 +275,38 @@ ReadOutcome read_csv(LineReader& reader, std::string_view source_name,
   }
 
   RecordBuilder record;
+  std::string multi_line_record;  // a record whose quoted cell holds line breaks
   while ((status = reader.next_line(line)) == LineReader::Status::line) {
     if (is_blank(line)) continue;
-    const auto row_place = [&] { return place(source_name, reader.line_number()); };
+    const std::size_t record_line = reader.line_number();
+    const auto row_place = [&] { return place(source_name, record_line); };
     const auto cell_place = [&](std::size_t column) {
       return row_place() + ": column " + column_names[column];
     };
     record.clear();
-    if (!split_csv_line(line, cells, storage)) {
-      record.fail(row_place() + ": misplaced or unterminated quote");
+    std::string_view record_text = line;
+    CsvSplit split = split_csv_line(record_text, cells, storage);
+    // A quoted cell may go on over the next lines (RFC 4180), up to the line limit.
+    while (split == CsvSplit::unterminated_quote) {
+      if (record_text.data() != multi_line_record.data()) multi_line_record.assign(record_text);
+      std::string_view next;
+      status = reader.next_line(next);
+      if (status != LineReader::Status::line) break;
+      if (multi_line_record.size() + 1 + next.size() > kLongestLine) {
+        return {ReadOutcome::Kind::invalid,
+                row_place() + ": record longer than " + std::to_string(kLongestLine) + " bytes"};
+      }
+      multi_line_record.append(1, '\n').append(next);
+      record_text = multi_line_record;
+      split = split_csv_line(record_text, cells, storage);
+    }
+    if (status == LineReader::Status::too_long || status == LineReader::Status::read_error) {
+      return read_failure(status);
+    }
+    if (split == CsvSplit::unterminated_quote) {
+      record.fail(row_place() + ": a quoted cell is not closed before the end of the input");
+    } else if (split == CsvSplit::misplaced_quote) {
+      record.fail(row_place() + ": misplaced quote (a quoted cell must be the whole cell)");
     } else if (cells.size() != column_field.size()) {
       record.fail(row_place() + ": " + std::to_string(cells.size()) +
                   " cells, but the header has " + std::to_string(column_field.size()) +
@@ -317,20 +351,40 @@ ReadOutcome read_csv(LineReader& reader, std::string_view source_name,
 
 using Json = nlohmann::json;
 
+// Where a JSON event happened: line and column (0: the column is not known).
+struct SourcePosition {
+  std::size_t line{};
+  std::size_t column{};
+};
+
 // Reads grasp records from JSON events. In document mode the events are those of one
 // {"grasps": [...], "title": ..., "ratios": [...], "units": ...} document; in line mode, of
-// one JSON Lines record, itself a grasp object.
+// one JSON Lines record, itself a grasp object. Positions are taken as numbers at each event
+// and turned into text only for a message.
 class GraspSaxHandler : public nlohmann::json_sax<Json> {
  public:
   enum class Mode { document, line };
 
-  GraspSaxHandler(Mode mode, GraspVisitor& visitor, std::function<std::string()> where)
-      : mode_(mode), visitor_(visitor), where_(std::move(where)) {}
+  GraspSaxHandler(Mode mode, GraspVisitor& visitor, std::string_view source_name,
+                  std::function<SourcePosition()> position)
+      : mode_(mode), visitor_(visitor), source_name_(source_name),
+        position_(std::move(position)) {}
 
   // For line mode: prepares for the next line.
   void start_line() {
     state_ = State::expect_record;
     depth_to_skip_ = 0;
+    pending_.reset();
+  }
+
+  // For line mode: hands the line's record to the visitor once the whole line has parsed,
+  // so a line with text after its object is one bad record, not a result and an error.
+  bool emit_pending_record() {
+    if (!pending_) return true;
+    const bool keep_reading = pending_->good ? visitor_.on_grasp(pending_->input)
+                                             : visitor_.on_record_error(pending_->error);
+    pending_.reset();
+    return keep_reading;
   }
 
   bool stopped_by_visitor() const { return stopped_by_visitor_; }
@@ -341,12 +395,12 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
   bool null() override { return on_scalar(Scalar{Scalar::Kind::null}); }
   bool boolean(bool) override { return on_scalar(Scalar{Scalar::Kind::boolean}); }
   bool number_integer(number_integer_t value) override {
-    return on_scalar(Scalar{Scalar::Kind::number, static_cast<double>(value),
-                            std::to_string(value)});
+    const std::string text = std::to_string(value);
+    return on_scalar(Scalar{Scalar::Kind::number, static_cast<double>(value), text});
   }
   bool number_unsigned(number_unsigned_t value) override {
-    return on_scalar(Scalar{Scalar::Kind::number, static_cast<double>(value),
-                            std::to_string(value)});
+    const std::string text = std::to_string(value);
+    return on_scalar(Scalar{Scalar::Kind::number, static_cast<double>(value), text});
   }
   bool number_float(number_float_t value, const string_t& text) override {
     return on_scalar(Scalar{Scalar::Kind::number, value, text});
@@ -369,15 +423,13 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
       case State::in_grasps:
       case State::expect_record:
         record_.clear();
-        seen_keys_.clear();
-        record_place_ = where_();
+        seen_fields_ = {};
+        seen_unknown_keys_.clear();
+        record_position_ = position_();
         state_ = State::in_record;
         return true;
       case State::record_value:
-        record_.fail(where_() + ": " + key_path() +
-                     " must be a number or a string, not an object");
-        state_ = State::in_record;
-        depth_to_skip_ = 1;
+        skip_record_value("an object");
         return true;
       case State::document_value:
         if (key_ == "grasps") return invalid("$.grasps must be an array of grasp objects");
@@ -397,10 +449,20 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
     }
     // The end of a grasp record.
     const GraspInput* input = record_.finish(
-        [this] { return record_place_ + ": " + record_path_without_dot(); },
-        [this](Field field) { return field_places_[static_cast<std::size_t>(field)]; });
+        [this] { return format(record_position_) + ": " + record_path_without_dot(); },
+        [this](Field field) {
+          return format(field_positions_[static_cast<std::size_t>(field)]) + ": " +
+                 record_path_without_dot() + "." +
+                 std::string(kFields[static_cast<std::size_t>(field)].first);
+        });
     ++record_index_;
-    state_ = mode_ == Mode::document ? State::in_grasps : State::finished;
+    if (mode_ == Mode::line) {
+      state_ = State::finished;
+      pending_.emplace(PendingRecord{input != nullptr, input ? *input : GraspInput{},
+                                     input ? RecordError{} : record_.error()});
+      return true;
+    }
+    state_ = State::in_grasps;
     const bool keep_reading =
         input ? visitor_.on_grasp(*input) : visitor_.on_record_error(record_.error());
     if (!keep_reading) stopped_by_visitor_ = true;
@@ -427,10 +489,7 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
         }
         return invalid_setting("an array");
       case State::record_value:
-        record_.fail(where_() + ": " + key_path() +
-                     " must be a number or a string, not an array");
-        state_ = State::in_record;
-        depth_to_skip_ = 1;
+        skip_record_value("an array");
         return true;
       case State::expect_document:
         return invalid("expected a JSON object {\"grasps\": [...]}, found an array");
@@ -470,16 +529,22 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
     // A key of a grasp record.
     key_ = key;
     state_ = State::record_value;
-    if (!seen_keys_.insert(key_).second) {
-      record_.fail(where_() + ": " + key_path() + " appears twice");
+    bool repeated = false;
+    if (const std::optional<Field> field = field_named(key_)) {
+      repeated = std::exchange(seen_fields_[static_cast<std::size_t>(*field)], true);
+    } else {
+      repeated = std::find(seen_unknown_keys_.begin(), seen_unknown_keys_.end(), key_) !=
+                 seen_unknown_keys_.end();
+      if (!repeated) seen_unknown_keys_.push_back(key_);
     }
+    if (repeated) record_.fail(current_place() + ": " + key_path() + " appears twice");
     return true;
   }
 
   bool parse_error(std::size_t position, const std::string& last_token,
                    const nlohmann::detail::exception& exception) override {
     // In a JSON Lines record the parser's byte position is the column.
-    invalid_message_ = where_();
+    invalid_message_ = current_place();
     if (mode_ == Mode::line) invalid_message_.append(":").append(std::to_string(position));
     invalid_message_.append(": ");
     // A number too large for a double (id 406, "[json.exception.out_of_range.406] number
@@ -522,13 +587,48 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
     enum class Kind { null, boolean, number, string, other };
     Kind kind;
     double number{};
-    std::string text{};
+    std::string_view text{};  // valid during the event only
+  };
+  struct PendingRecord {
+    bool good{};
+    GraspInput input{};
+    RecordError error{};
   };
 
   bool skipping() const { return depth_to_skip_ > 0; }
 
+  std::string format(SourcePosition position) const {
+    std::string text(source_name_);
+    // Before the first byte (an empty input) the place is line 1, column 1.
+    text.append(":").append(std::to_string(std::max<std::size_t>(position.line, 1)));
+    if (mode_ == Mode::document) {
+      text.append(":").append(std::to_string(std::max<std::size_t>(position.column, 1)));
+    }
+    return text;
+  }
+  std::string current_place() const { return format(position_()); }
+
+  // An object or array as the value of a record's key: an error for one of the grasp's own
+  // fields, skipped (with a warning, once) for any other key.
+  void skip_record_value(std::string_view found) {
+    if (field_named(key_)) {
+      record_.fail(current_place() + ": " + key_path() + " must be a number or a string, not " +
+                   std::string(found));
+    } else {
+      warn_about_unknown_record_key();
+    }
+    state_ = State::in_record;
+    depth_to_skip_ = 1;
+  }
+
+  void warn_about_unknown_record_key() {
+    if (is_result_field(key_)) return;
+    warn_once(key_, "ignoring unknown key " + quote_for_message(key_) +
+                        " in grasp records (known: name, psi1, psi2, ratio, tg_ratio)");
+  }
+
   bool invalid(const std::string& message) {
-    invalid_message_ = where_() + ": " + message;
+    invalid_message_ = current_place() + ": " + message;
     return false;
   }
 
@@ -540,8 +640,17 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
     return invalid("$.ratios must be an array of numbers, not " + std::string(found));
   }
 
+  // One warning per unknown key, and at most kMostWarnings of them, so that an input with
+  // ever new keys neither floods standard error nor grows memory.
   void warn_once(const std::string& what, const std::string& message) {
-    if (warned_.insert(what).second) visitor_.on_warning(where_() + ": " + message);
+    constexpr std::size_t kMostWarnings = 20;
+    if (warned_.size() > kMostWarnings || warned_.contains(what)) return;
+    warned_.insert(what);
+    if (warned_.size() > kMostWarnings) {
+      visitor_.on_warning(current_place() + ": further unknown keys are ignored without a warning");
+      return;
+    }
+    visitor_.on_warning(current_place() + ": " + message);
   }
 
   // "$.grasps[3]." in a document, "$." in a JSON Lines record.
@@ -559,7 +668,7 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
 
   bool skip_bad_grasp(std::string_view found) {
     RecordError error;
-    error.message = where_() + ": " + record_path_without_dot() + " must be a grasp object, not " +
+    error.message = current_place() + ": " + record_path_without_dot() + " must be a grasp object, not " +
                     std::string(found);
     ++record_index_;
     if (found == "an array") depth_to_skip_ = 1;
@@ -621,14 +730,11 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
   }
 
   void on_record_value(const Scalar& scalar) {
-    const std::string where_text = where_() + ": " + key_path();
-    const auto where = [&where_text] { return where_text; };
+    const SourcePosition position = position_();
+    const auto where = [this, position] { return format(position) + ": " + key_path(); };
     const std::optional<Field> field = field_named(key_);
     if (!field) {
-      if (!is_result_field(key_)) {
-        warn_once(key_, "ignoring unknown key " + quote_for_message(key_) +
-                            " in grasp records (known: name, psi1, psi2, ratio, tg_ratio)");
-      }
+      warn_about_unknown_record_key();
       return;
     }
     if (scalar.kind == Scalar::Kind::null && (*field == Field::name || *field == Field::tg_ratio)) {
@@ -638,18 +744,18 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
       if (scalar.kind == Scalar::Kind::string) {
         record_.set_name(scalar.text);
       } else {
-        record_.fail(where_text + " must be a string");
+        record_.fail(where() + " must be a string");
       }
       return;
     }
-    field_places_[static_cast<std::size_t>(*field)] = where_text;
+    field_positions_[static_cast<std::size_t>(*field)] = position;
     if (scalar.kind == Scalar::Kind::number) {
       record_.set_number(*field, scalar.number, scalar.text, where);
     } else if (scalar.kind == Scalar::Kind::string &&
                (*field == Field::psi1 || *field == Field::psi2)) {
       record_.set_text(*field, scalar.text, where);
     } else {
-      record_.fail(where_text + (*field == Field::psi1 || *field == Field::psi2
+      record_.fail(where() + (*field == Field::psi1 || *field == Field::psi2
                                 ? " must be a number (radians) or an angle string"
                                 : " must be a number"));
     }
@@ -657,16 +763,20 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
 
   Mode mode_;
   GraspVisitor& visitor_;
-  std::function<std::string()> where_;
+  std::string_view source_name_;
+  std::function<SourcePosition()> position_;
   State state_{State::expect_document};
   int depth_to_skip_{0};
   std::string key_{};
   RecordBuilder record_{};
-  std::set<std::string> seen_keys_{};
+  // The keys of the record being read: its own fields, and any others.
+  std::array<bool, kFields.size()> seen_fields_{};
+  std::vector<std::string> seen_unknown_keys_{};
   std::set<std::string> seen_document_keys_{};
   std::set<std::string> warned_{};
-  std::string record_place_{};
-  std::array<std::string, kFields.size()> field_places_{};  // of the record being read
+  SourcePosition record_position_{};
+  std::array<SourcePosition, kFields.size()> field_positions_{};
+  std::optional<PendingRecord> pending_{};
   std::size_t record_index_{0};
   bool stopped_by_visitor_{false};
   bool saw_grasps_{false};
@@ -713,13 +823,9 @@ class ByteIterator {
 
 ReadOutcome read_json_document(LineReader& reader, std::string_view source_name,
                                GraspVisitor& visitor) {
-  const auto where = [&reader, source_name] {
-    // Before the first byte (an empty input) the place is line 1, column 1.
-    return std::string(source_name) + ":" +
-           std::to_string(std::max<std::size_t>(reader.line_number(), 1)) + ":" +
-           std::to_string(std::max<std::size_t>(reader.column(), 1));
-  };
-  GraspSaxHandler handler(GraspSaxHandler::Mode::document, visitor, where);
+  GraspSaxHandler handler(GraspSaxHandler::Mode::document, visitor, source_name, [&reader] {
+    return SourcePosition{reader.line_number(), reader.column()};
+  });
   const bool complete = Json::sax_parse(ByteIterator(reader), ByteIterator(), &handler);
   ReadOutcome outcome;
   if (reader.read_errno() != 0) {
@@ -740,13 +846,16 @@ ReadOutcome read_json_document(LineReader& reader, std::string_view source_name,
 ReadOutcome read_json_lines(LineReader& reader, std::string_view source_name,
                             GraspVisitor& visitor) {
   std::string_view line;
-  const auto where = [&reader, source_name] { return place(source_name, reader.line_number()); };
-  GraspSaxHandler handler(GraspSaxHandler::Mode::line, visitor, where);
+  GraspSaxHandler handler(GraspSaxHandler::Mode::line, visitor, source_name, [&reader] {
+    return SourcePosition{reader.line_number(), 0};
+  });
   LineReader::Status status;
   while ((status = reader.next_line(line)) == LineReader::Status::line) {
     if (is_blank(line)) continue;
     handler.start_line();
-    if (!Json::sax_parse(line.begin(), line.end(), &handler)) {
+    if (Json::sax_parse(line.begin(), line.end(), &handler)) {
+      if (!handler.emit_pending_record()) return {ReadOutcome::Kind::stopped, {}};
+    } else {
       if (handler.stopped_by_visitor()) return {ReadOutcome::Kind::stopped, {}};
       // A line that is not a JSON object is one bad record; the next line starts afresh.
       RecordError error;

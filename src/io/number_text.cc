@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <system_error>
 
 #include "core/angles.h"
@@ -27,8 +28,17 @@ NumberTextError take_unsigned_decimal(std::string_view& text, double& value) {
   if (!starts_with_digit_or_point(text)) return NumberTextError::malformed;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value,
                                             std::chars_format::general);
-  if (error == std::errc::result_out_of_range) return NumberTextError::out_of_range;
-  if (error != std::errc{}) return NumberTextError::malformed;
+  if (error == std::errc::result_out_of_range) {
+    // from_chars refuses underflow (1e-400) as it refuses overflow. A number too small for
+    // a double is the nearest double, 0 or a denormal, as the JSON reader takes it too; only
+    // overflow is an error. strtod rounds the same token the C way (the "C" locale: iglic
+    // never sets another).
+    const std::string token(text.data(), end);
+    value = std::strtod(token.c_str(), nullptr);
+    if (!std::isfinite(value)) return NumberTextError::out_of_range;
+  } else if (error != std::errc{}) {
+    return NumberTextError::malformed;
+  }
   text.remove_prefix(static_cast<std::size_t>(end - text.data()));
   return NumberTextError::none;
 }

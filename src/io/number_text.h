@@ -13,7 +13,7 @@ namespace iglic::io {
 enum class NumberTextError {
   none,
   malformed,         ///< Not of the accepted syntax.
-  out_of_range,      ///< A number too large (or too small, but not zero) for a double.
+  out_of_range,      ///< A number too large for a double (one too small reads as 0).
   division_by_zero,  ///< A multiple of pi divided by zero.
 };
 

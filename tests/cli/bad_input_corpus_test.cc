@@ -46,8 +46,8 @@ const BadInputCase kCases[] = {
     {"infinity.csv", 2, R"(infinity\.csv:2: column ratio: "Infinity" is not a number)"},
     {"huge-exponent.csv", 2,
      R"(huge-exponent\.csv:2: column ratio: "1e400" is out of the range of a finite double)"},
-    {"underflow.csv", 2,
-     R"(underflow\.csv:2: column psi2: "1e-400" is out of the range of a finite double)"},
+    // Too small for a double reads as 0, as the JSON reader reads it: accepted.
+    {"underflow.csv", 0, "^$", 2},
     {"denormal.csv", 0, "^$", 3},
     {"tg-ratio-zero.csv", 2, R"(tg-ratio-zero\.csv:2: column tg_ratio: 0 must lie strictly)"},
     {"tg-ratio-minus-one.csv", 2,
@@ -57,7 +57,8 @@ const BadInputCase kCases[] = {
      R"(tg-ratio-below-minus-one\.csv:2: column tg_ratio: -1\.5 must lie)"},
     {"too-few-cells.csv", 2, R"(too-few-cells\.csv:2: 2 cells, but the header has 3 columns)"},
     {"too-many-cells.csv", 2, R"(too-many-cells\.csv:2: 4 cells, but the header has 3 columns)"},
-    {"unterminated-quote.csv", 2, R"(unterminated-quote\.csv:2: misplaced or unterminated quote)"},
+    {"unterminated-quote.csv", 2,
+     R"(unterminated-quote\.csv:2: a quoted cell is not closed before the end of the input)"},
     {"misplaced-quote-header.csv", 2,
      R"(misplaced-quote-header\.csv:1: header row has a misplaced quote)"},
     {"empty-required-cell.csv", 2, R"(empty-required-cell\.csv:2: column psi2: empty cell)"},
@@ -115,9 +116,10 @@ const BadInputCase kCases[] = {
      R"(^iglic: warning: tests/bad_inputs/unknown-key\.json:2:58: ignoring unknown key "colour" in grasp records .*
 iglic: warning: tests/bad_inputs/unknown-key\.json:3:12: ignoring unknown key \$\.author \(known)",
      3},
-    {"key-with-control-characters.json", 2,
+    // Unknown keys are skipped whatever their value, even an object, with one warning each.
+    {"key-with-control-characters.json", 0,
      R"(^iglic: warning: tests/bad_inputs/key-with-control-characters\.json:2:12: ignoring unknown key \$\["odd\\x0akey"\] .*
-iglic: tests/bad_inputs/key-with-control-characters\.json:3:56: \$\.grasps\[0\]\["bad\\x09key"\] must be a number or a string, not an object)"},
+iglic: warning: tests/bad_inputs/key-with-control-characters\.json:3:56: ignoring unknown key "bad\\x09key" in grasp records)"},
     {"deeply-nested.json", 2,
      R"(deeply-nested\.json:2:13: \$\.grasps\[0\]\.psi1 must be a number or a string, not an array)"},
     {"byte-order-mark-and-crlf.json", 0, "^$", 3},

@@ -170,6 +170,69 @@ TEST(JsonDocumentReader, StopsWhenTheVisitorSaysSo) {
   EXPECT_TRUE(result.collected.grasps.empty());
 }
 
+// Blanks around a quoted cell are allowed, and a quoted cell may hold line breaks, so that
+// classify's own CSV output, which quotes such names, reads back.
+TEST(CsvReader, QuotedCellsMayHaveBlanksAroundAndSpanLines) {
+  const ReadResult result = read_text(
+      "\"psi1\" , psi2,ratio,name\npi, \"0\" ,0.5,\"two\nline\r\nname\"\npi,0,abc,x\n",
+      InputFormat::csv);
+  ASSERT_EQ(result.collected.grasps.size(), 1u);
+  EXPECT_EQ(*result.collected.grasps[0].name, "two\nline\nname");
+  ASSERT_EQ(result.collected.errors.size(), 1u);
+  // The record after the three-line one is on line 5.
+  EXPECT_EQ(result.collected.errors[0].message, "in:5: column ratio: \"abc\" is not a number");
+}
+
+// A quote left open to the end of the input is one bad record, named by its first line.
+TEST(CsvReader, UnterminatedQuoteIsABadRecord) {
+  const ReadResult result = read_text("psi1,psi2,ratio,name\npi,0,0.5,\"open\nmore\n",
+                                      InputFormat::csv);
+  ASSERT_EQ(result.collected.errors.size(), 1u);
+  EXPECT_EQ(result.collected.errors[0].message,
+            "in:2: a quoted cell is not closed before the end of the input");
+}
+
+// An unknown key is skipped whatever its value, even an object or an array, with one
+// warning; a known key with such a value is an error.
+TEST(JsonLinesReader, UnknownKeysWithNestedValuesAreSkipped) {
+  const ReadResult result = read_text(
+      "{\"psi1\": \"pi\", \"psi2\": 0, \"ratio\": 1, \"meta\": {\"a\": [1, {\"b\": 2}]}}\n"
+      "{\"psi1\": \"pi\", \"psi2\": 0, \"ratio\": 1, \"meta\": [3]}\n"
+      "{\"psi1\": [3], \"psi2\": 0, \"ratio\": 1}\n",
+      InputFormat::jsonl);
+  EXPECT_EQ(result.collected.grasps.size(), 2u);
+  ASSERT_EQ(result.collected.warnings.size(), 1u);
+  EXPECT_NE(result.collected.warnings[0].find("\"meta\""), std::string::npos);
+  ASSERT_EQ(result.collected.errors.size(), 1u);
+  EXPECT_EQ(result.collected.errors[0].message,
+            "in:3: $.psi1 must be a number or a string, not an array");
+}
+
+// A line with text after its object is one bad record: no result row for it.
+TEST(JsonLinesReader, TextAfterTheObjectMakesTheLineBad) {
+  const ReadResult result = read_text(
+      "{\"psi1\": 3, \"psi2\": 0, \"ratio\": 0} {\"psi1\": 3, \"psi2\": 0, \"ratio\": 0}\n",
+      InputFormat::jsonl);
+  EXPECT_TRUE(result.collected.grasps.empty());
+  ASSERT_EQ(result.collected.errors.size(), 1u);
+  EXPECT_NE(result.collected.errors[0].message.find("invalid JSON"), std::string::npos);
+}
+
+// Unknown keys warn once each, and at most twenty times, then once more to say so.
+TEST(JsonDocumentReader, WarningsAboutUnknownKeysAreCapped) {
+  std::string text = "{\"grasps\": [";
+  for (int i = 0; i < 100; ++i) {
+    text += std::string(i ? "," : "") + "{\"psi1\": 3, \"psi2\": 0, \"ratio\": 0, \"k" +
+            std::to_string(i) + "\": [1]}";
+  }
+  text += "]}";
+  const ReadResult result = read_text(text, InputFormat::json);
+  EXPECT_EQ(result.collected.grasps.size(), 100u);
+  ASSERT_EQ(result.collected.warnings.size(), 21u);
+  EXPECT_NE(result.collected.warnings.back().find("further unknown keys are ignored"),
+            std::string::npos);
+}
+
 // Formats by extension and by name.
 TEST(InputFormat, FromPathAndName) {
   EXPECT_EQ(input_format_from_path("a/b.csv"), InputFormat::csv);

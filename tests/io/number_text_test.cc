@@ -44,7 +44,14 @@ TEST(ParseAngle, RefusesMalformedText) {
   EXPECT_EQ(parse_angle("pi/0").error, NumberTextError::division_by_zero);
   EXPECT_EQ(parse_angle("1e400").error, NumberTextError::out_of_range);
   EXPECT_EQ(parse_angle("1e308pi").error, NumberTextError::out_of_range);
-  EXPECT_EQ(parse_angle("1e-400").error, NumberTextError::out_of_range);
+}
+
+// A number too small for a double reads as the nearest one, as JSON numbers do.
+TEST(ParseNumber, UnderflowReadsAsTheNearestDouble) {
+  EXPECT_EQ(parse_number("1e-400").error, NumberTextError::none);
+  EXPECT_EQ(parse_number("1e-400").value, 0.0);
+  EXPECT_EQ(parse_number("-3e-324").value, -5e-324);
+  EXPECT_EQ(parse_angle("1e-400pi").value, 0.0);
 }
 
 // Denormal numbers are finite numbers, and are accepted.
