@@ -2,7 +2,8 @@
 # Times the whole process `iglic classify --input - --format csv` on ROWS random CSV rows
 # (default 1,000,000) and reports the median wall time, rows per second and peak memory.
 # With IGLIC_PEER=path/to/iglic_peer.py it times that numpy script on the same rows in the
-# same run, for a side-by-side figure. Needs hyperfine (apt-get install hyperfine).
+# same run, for a side-by-side figure; PEER_PYTHON is the Python with numpy (default
+# /usr/bin/python3). Needs hyperfine (apt-get install hyperfine).
 # Usage: scripts/time-classify.sh [ROWS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,7 +30,7 @@ sed '1s/tg_ratio/rho_g/' "$work/in.csv" > "$work/peer.csv"
 commands=("$iglic classify --input - --input-format csv --format csv < $work/in.csv > /dev/null")
 names=(iglic)
 if [ -n "${IGLIC_PEER:-}" ]; then
-  commands+=("python3 $IGLIC_PEER classify $work/peer.csv > /dev/null")
+  commands+=("${PEER_PYTHON:-/usr/bin/python3} $IGLIC_PEER classify $work/peer.csv > /dev/null")
   names+=(numpy)
 fi
 args=()
