@@ -166,9 +166,12 @@ void ChartBuilder::add_grasp(const std::string& name, const GraspConfiguration& 
   if (seen == ratios_seen_.end()) {
     ratios_seen_.push_back(grasp.ratio);
     ratio_outcomes_.push_back(result.outcome);
+    ratio_names_.push_back(shown_name);
   } else {
-    auto& outcome = ratio_outcomes_[static_cast<std::size_t>(seen - ratios_seen_.begin())];
+    const auto index = static_cast<std::size_t>(seen - ratios_seen_.begin());
+    auto& outcome = ratio_outcomes_[index];
     if (outcome != result.outcome) outcome.reset();
+    ratio_names_[index].clear();  // shared by several grasps: the curve is the ratio's
   }
 }
 
@@ -201,7 +204,14 @@ Chart ChartBuilder::finish(const ChartOptions& options) && {
   }
   if (ratios_seen_.size() <= kMaxGraspCurves) {
     for (std::size_t i = 0; i < ratios_seen_.size(); ++i) {
-      chart_.grasp_curves.push_back({make_curve(ratios_seen_[i]), ratio_outcomes_[i]});
+      ChartCurve curve = make_curve(ratios_seen_[i]);
+      // The paper names a grasp's curve after it (C1 for P1, Fig. 7): where one named grasp
+      // has this ratio, say so, falling back to the ratio alone where that does not fit.
+      if (chart_.labelled_markers && !ratio_names_[i].empty()) {
+        curve.labels.insert(curve.labels.begin(),
+                            "C of " + ratio_names_[i] + ", " + curve_label(ratios_seen_[i]));
+      }
+      chart_.grasp_curves.push_back({std::move(curve), ratio_outcomes_[i]});
     }
   } else {
     chart_.grasp_curves_omitted = true;

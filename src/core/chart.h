@@ -163,6 +163,7 @@ class ChartBuilder {
   std::vector<Slide> slides_;
   std::vector<double> ratios_seen_;
   std::vector<std::optional<Outcome>> ratio_outcomes_;
+  std::vector<std::string> ratio_names_;  ///< The one grasp with that ratio, else empty.
 };
 
 /// The label of a curve: "r = −0.6", "r = 0".

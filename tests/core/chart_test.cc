@@ -202,6 +202,20 @@ TEST(ChartBuilder, CrowdedChartsDropNamesAndCurves) {
   EXPECT_TRUE(many_chart.grasp_curves_omitted);
 }
 
+// As in the paper's Fig. 7 (C1 for P1), a grasp's own curve is labelled with its grasp's
+// name when one grasp has that ratio, and with the ratio alone when several share it.
+TEST(ChartBuilder, GraspCurveIsNamedAfterItsGrasp) {
+  ChartBuilder builder;
+  builder.add_grasp("P1", {kPi, -0.25 * kPi, -0.75, -0.5});
+  builder.add_grasp("left", {0.75 * kPi, 0.0, 0.5, -0.2});
+  builder.add_grasp("right", {0.75 * kPi, 0.0, 0.5, -0.8});
+  const Chart chart = std::move(builder).finish({});
+  ASSERT_EQ(chart.grasp_curves.size(), 2U);
+  EXPECT_EQ(chart.grasp_curves[0].curve.labels,
+            (std::vector<std::string>{"C of P1, r = \u22120.75", "r = \u22120.75"}));
+  EXPECT_EQ(chart.grasp_curves[1].curve.labels, (std::vector<std::string>{"r = 0.5"}));
+}
+
 // A grasp curve takes its grasps' outcome, or none when they differ.
 TEST(ChartBuilder, GraspCurveOutcomeIsSharedOrNone) {
   ChartBuilder builder;
