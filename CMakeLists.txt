@@ -69,6 +69,7 @@ add_executable(iglic
   cli/angle_arguments.cc
   cli/chart_command.cc
   cli/classify_command.cc
+  cli/messages.cc
   cli/plot_command.cc
 )
 target_include_directories(iglic PRIVATE cli)

@@ -12,6 +12,7 @@
 #include "exit_status.h"
 #include "io/number_text.h"
 #include "io/streams.h"
+#include "messages.h"
 
 namespace iglic::cli {
 namespace {
@@ -20,7 +21,6 @@ constexpr std::int64_t kFixedDocumentTime = 946684800;  // 2000-01-01T00:00:00Z
 
 }  // namespace
 
-void print_chart_error(const std::string& message) { std::cerr << "iglic: " << message << '\n'; }
 
 void add_chart_output_options(CLI::App& command, ChartOutputOptions& options) {
   command.add_option("-o,--output", options.output,
@@ -53,7 +53,7 @@ void add_chart_output_options(CLI::App& command, ChartOutputOptions& options) {
 std::optional<double> parse_ratio(const std::string& text, const std::string& flag) {
   const io::ParsedNumber parsed = io::parse_number(text);
   if (parsed.error != io::NumberTextError::none) {
-    print_chart_error(flag + ": " + io::describe_number_error(text, parsed.error, false));
+    print_error(flag + ": " + io::describe_number_error(text, parsed.error, false));
     return std::nullopt;
   }
   return parsed.value;
@@ -94,7 +94,7 @@ std::optional<ChartDestination> chart_destination(const ChartOutputOptions& opti
   if (options.format || destination.path == "-") return destination;
   const auto format = render::image_format_from_path(destination.path);
   if (!format) {
-    print_chart_error("cannot tell the image format of " + destination.path +
+    print_error("cannot tell the image format of " + destination.path +
                       " from its extension (.png, .svg, .pdf): give --format");
     return std::nullopt;
   }
@@ -111,7 +111,7 @@ std::int64_t document_time() {
   const auto [rest, error] = std::from_chars(text, end, seconds);
   // Up to the year 9999, which PDF dates can write.
   if (error != std::errc() || rest != end || seconds < 0 || seconds > 253402300799) {
-    std::cerr << "iglic: warning: SOURCE_DATE_EPOCH is not a number of seconds: ignored\n";
+    print_warning("SOURCE_DATE_EPOCH is not a number of seconds: ignored");
     return kFixedDocumentTime;
   }
   return seconds;
@@ -127,7 +127,7 @@ int write_chart(const Chart& chart, const ChartOutputOptions& options,
   const render::RenderResult rendered = render::render_chart(chart, page, destination.format);
   render::release_process_caches();  // one chart per run
   if (!rendered.error.empty()) {
-    print_chart_error("cannot draw the chart: " + rendered.error);
+    print_error("cannot draw the chart: " + rendered.error);
     return kInternalError;
   }
   const std::string name = file ? destination.path : "standard output";
@@ -137,11 +137,11 @@ int write_chart(const Chart& chart, const ChartOutputOptions& options,
   if (sink.failed()) {
     // As classify: a reader that closed the pipe has all it wanted (`| head -c 8`).
     if (sink.pipe_closed() && !file) return kSuccess;
-    print_chart_error("cannot write " + name + ": " + std::strerror(sink.write_errno()));
+    print_error("cannot write " + name + ": " + std::strerror(sink.write_errno()));
     return kFileError;
   }
   if (file && !file->commit()) {
-    print_chart_error(file->error());
+    print_error(file->error());
     return kFileError;
   }
   return kSuccess;
@@ -171,7 +171,7 @@ CLI::App& add_chart_command(CLI::App& app, ChartCommandOptions& options) {
 int run_chart(const ChartCommandOptions& options) {
   const ChartOutputOptions& output = options.output;
   if (options.ratio && output.ratios) {
-    print_chart_error("give either --ratio or --ratios, not both");
+    print_error("give either --ratio or --ratios, not both");
     return kUsageError;
   }
   iglic::ChartOptions chart_options;
@@ -186,7 +186,7 @@ int run_chart(const ChartCommandOptions& options) {
   }
   if (output.shade) {
     if (chart_options.ratios.size() != 1) {
-      print_chart_error("--shade shades region B4 for one ratio: give --ratio R (or --ratios "
+      print_error("--shade shades region B4 for one ratio: give --ratio R (or --ratios "
                         "with one value)");
       return kUsageError;
     }
@@ -206,7 +206,7 @@ int run_chart(const ChartCommandOptions& options) {
   if (destination->path != "-") {
     file = std::make_unique<io::AtomicFile>(destination->path);
     if (!file->ok()) {
-      print_chart_error(file->error());
+      print_error(file->error());
       return kFileError;
     }
   }

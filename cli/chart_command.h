@@ -62,9 +62,6 @@ std::optional<std::vector<double>> parse_ratio_list(const std::string& text,
 /// Parses one ratio, as parse_ratio_list does.
 std::optional<double> parse_ratio(const std::string& text, const std::string& flag);
 
-/// Writes iglic's error line for `message` to standard error.
-void print_chart_error(const std::string& message);
-
 /// Renders `chart` to `destination`, replacing a file only once it is complete. `file` is
 /// the destination's temporary file, opened before any input was read so that an
 /// unwritable directory is reported first; null for standard output. Returns the exit

@@ -15,11 +15,10 @@
 #include "io/number_text.h"
 #include "io/result_writer.h"
 #include "io/streams.h"
+#include "messages.h"
 
 namespace iglic::cli {
 namespace {
-
-void print_error(std::string_view message) { std::cerr << "iglic: " << message << '\n'; }
 
 // Classifies each record as it arrives and writes its row before the next is read.
 class ClassifyingVisitor : public io::GraspVisitor {
@@ -41,7 +40,7 @@ class ClassifyingVisitor : public io::GraspVisitor {
   }
   void on_warning(std::string_view message) override {
     sink_.flush();
-    std::cerr << "iglic: warning: " << message << '\n';
+    print_warning(message);
   }
   bool had_bad_record() const { return had_bad_record_; }
 
@@ -153,15 +152,11 @@ int classify_stream(const ClassifyOptions& options) {
   }
   const std::string& path = *options.input;
   const bool from_stdin = path == "-";
-  std::optional<io::InputFormat> input_format =
-      options.input_format ? io::input_format_from_name(*options.input_format)
-                           : io::input_format_from_path(path);
+  std::string why;
+  const std::optional<io::InputFormat> input_format =
+      io::choose_input_format(path, options.input_format, why);
   if (!input_format) {
-    print_error(from_stdin ? "cannot tell the format of standard input: give --input-format "
-                             "csv, jsonl or json"
-                           : "cannot tell the format of " + path +
-                                 " from its extension (.csv, .jsonl, .json): give "
-                                 "--input-format");
+    print_error(why);
     return kUsageError;
   }
   const io::OutputFormat format = options.format ? *io::output_format_from_name(*options.format)

@@ -13,6 +13,7 @@
 #include "io/atomic_file.h"
 #include "io/grasp_reader.h"
 #include "io/streams.h"
+#include "messages.h"
 
 namespace iglic::cli {
 namespace {
@@ -29,11 +30,11 @@ class ChartingVisitor : public io::GraspVisitor {
   }
   bool on_record_error(const io::RecordError& error) override {
     had_bad_record_ = true;
-    print_chart_error(error.message);
+    print_error(error.message);
     return keep_going_;
   }
   void on_warning(std::string_view message) override {
-    std::cerr << "iglic: warning: " << message << '\n';
+    print_warning(message);
   }
   bool had_bad_record() const { return had_bad_record_; }
 
@@ -98,19 +99,15 @@ int run_plot(const PlotOptions& options) {
   const ChartOutputOptions& output = options.output;
   const std::string& path = options.input;
   const bool from_stdin = path == "-";
+  std::string why;
   const std::optional<io::InputFormat> input_format =
-      options.input_format ? io::input_format_from_name(*options.input_format)
-                           : io::input_format_from_path(path);
+      io::choose_input_format(path, options.input_format, why);
   if (!input_format) {
-    print_chart_error(from_stdin ? "cannot tell the format of standard input: give "
-                                   "--input-format csv, jsonl or json"
-                                 : "cannot tell the format of " + path +
-                                       " from its extension (.csv, .jsonl, .json): give "
-                                       "--input-format");
+    print_error(why);
     return kUsageError;
   }
   if (from_stdin && !output.output) {
-    print_chart_error("plotting standard input needs -o FILE (or -o - for standard output)");
+    print_error("plotting standard input needs -o FILE (or -o - for standard output)");
     return kUsageError;
   }
   std::optional<std::vector<double>> ratios;
@@ -125,7 +122,7 @@ int run_plot(const PlotOptions& options) {
   if (!from_stdin) {
     input_fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (input_fd < 0) {
-      print_chart_error("cannot read " + path + ": " + std::strerror(errno));
+      print_error("cannot read " + path + ": " + std::strerror(errno));
       return kFileError;
     }
   }
@@ -133,7 +130,7 @@ int run_plot(const PlotOptions& options) {
   if (destination->path != "-") {
     file = std::make_unique<io::AtomicFile>(destination->path);
     if (!file->ok()) {
-      print_chart_error(file->error());
+      print_error(file->error());
       if (!from_stdin) ::close(input_fd);
       return kFileError;
     }
@@ -150,10 +147,10 @@ int run_plot(const PlotOptions& options) {
     case io::ReadOutcome::Kind::stopped:
       break;
     case io::ReadOutcome::Kind::invalid:
-      print_chart_error(outcome.message);
+      print_error(outcome.message);
       return kBadInputData;
     case io::ReadOutcome::Kind::unreadable:
-      print_chart_error(outcome.message);
+      print_error(outcome.message);
       return kFileError;
   }
   // As classify: a bad record stops the run and leaves the output alone, unless
@@ -172,7 +169,7 @@ int run_plot(const PlotOptions& options) {
   chart_options.degrees = output.degrees || settings.degrees.value_or(false);
   if (output.shade) {
     if (builder.grasp_ratios().size() != 1) {
-      print_chart_error("--shade shades region B4 for one ratio, but the grasps on the chart have " +
+      print_error("--shade shades region B4 for one ratio, but the grasps on the chart have " +
                         (builder.grasp_ratios().size() > kMaxGraspCurves
                              ? "more than " + std::to_string(kMaxGraspCurves)
                              : std::to_string(builder.grasp_ratios().size())) +

@@ -896,6 +896,23 @@ std::optional<InputFormat> input_format_from_name(std::string_view name) {
   return std::nullopt;
 }
 
+std::optional<InputFormat> choose_input_format(std::string_view path,
+                                               const std::optional<std::string>& named,
+                                               std::string& why) {
+  const std::optional<InputFormat> format =
+      named ? input_format_from_name(*named) : input_format_from_path(path);
+  if (format) return format;
+  if (named) {
+    why = "unknown input format " + quote_for_message(*named) + " (csv, jsonl or json)";
+  } else if (path == "-") {
+    why = "cannot tell the format of standard input: give --input-format csv, jsonl or json";
+  } else {
+    why = "cannot tell the format of " + std::string(path) +
+          " from its extension (.csv, .jsonl, .json): give --input-format";
+  }
+  return std::nullopt;
+}
+
 std::string_view input_format_name(InputFormat format) {
   switch (format) {
     case InputFormat::csv: return "csv";

@@ -22,6 +22,12 @@ std::optional<InputFormat> input_format_from_path(std::string_view path);
 /// The format named by `csv`, `jsonl` or `json`, if any.
 std::optional<InputFormat> input_format_from_name(std::string_view name);
 std::string_view input_format_name(InputFormat format);
+/// The format to read `path` in ("-" is standard input): the one `named` names (csv, jsonl,
+/// json) if given, else the one the extension names. Empty when neither tells, with `why`
+/// saying what to give.
+std::optional<InputFormat> choose_input_format(std::string_view path,
+                                               const std::optional<std::string>& named,
+                                               std::string& why);
 
 /// One grasp as read: its configuration and an optional name.
 struct GraspInput {
