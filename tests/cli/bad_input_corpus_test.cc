@@ -126,18 +126,6 @@ iglic: warning: tests/bad_inputs/key-with-control-characters\.json:3:56: ignorin
     {"binary-garbage.json", 2, R"(binary-garbage\.json:1:2: invalid JSON)"},
 };
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    const std::size_t end = text.find('\n', start);
-    lines.push_back(text.substr(start, end - start));
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return lines;
-}
-
 // What every run must satisfy, whatever its input: a status of ours, one `iglic: ` line per
 // message in valid UTF-8, no exception text, and for a failed run an error naming `place`.
 void expect_clean_ending(const ProcessResult& result, const std::string& place) {

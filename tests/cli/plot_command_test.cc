@@ -21,16 +21,6 @@ bool exists(const std::string& path) {
   struct stat status {};
   return ::stat(path.c_str(), &status) == 0;
 }
-int run_command(const std::string& command, std::string& output) {
-  output.clear();
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return -1;
-  char buffer[4096];
-  std::size_t read = 0;
-  while ((read = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, read);
-  return ::pclose(pipe);
-}
-
 const std::string kFig7 = "samples/fig7.json";
 
 // Fig. 7's sample plots to each format, named by the extension.
@@ -189,16 +179,16 @@ TEST(Chart, PdfPageAndDate) {
   const std::string path = directory + "/chart.pdf";
   ASSERT_EQ(run_iglic({"chart", "-o", path}).exit_status, 0);
   std::string info;
-  ASSERT_EQ(run_command("pdfinfo -isodates " + path, info), 0);
+  ASSERT_EQ(run_shell("pdfinfo -isodates " + path, info), 0);
   EXPECT_TRUE(std::regex_search(info, std::regex("Pages:\\s+1\n"))) << info;
   EXPECT_TRUE(std::regex_search(info, std::regex("Page size:\\s+800 x 600 pts"))) << info;
   EXPECT_TRUE(std::regex_search(info, std::regex("CreationDate:\\s+2000-01-01T00:00:00"))) << info;
   const std::string dated = directory + "/dated.pdf";
-  ASSERT_EQ(run_command("SOURCE_DATE_EPOCH=1700000000 " + std::string(IGLIC_BINARY) +
+  ASSERT_EQ(run_shell("SOURCE_DATE_EPOCH=1700000000 " + std::string(IGLIC_BINARY) +
                             " chart -o " + dated,
                         info),
             0);
-  ASSERT_EQ(run_command("pdfinfo -isodates " + dated, info), 0);
+  ASSERT_EQ(run_shell("pdfinfo -isodates " + dated, info), 0);
   EXPECT_TRUE(std::regex_search(info, std::regex("CreationDate:\\s+2023-11-14T22:13:20"))) << info;
 }
 

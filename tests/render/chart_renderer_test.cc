@@ -18,6 +18,8 @@
 namespace iglic::render {
 namespace {
 
+using iglic::testing::run_shell;
+
 // Eq. (15) written out again here, independently of the core.
 double notes_curve(double psi2, double ratio) {
   return kPi + std::atan((std::sin(psi2) - ratio) / std::cos(psi2));
@@ -201,17 +203,6 @@ TEST(RenderChart, PngHoldsExactlyThePixelsDrawn) {
   EXPECT_EQ(different, 0);
 }
 
-// Runs a shell command; returns its exit status and puts its standard output in `output`.
-int run_command(const std::string& command, std::string& output) {
-  output.clear();
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return -1;
-  char buffer[4096];
-  std::size_t read = 0;
-  while ((read = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, read);
-  return ::pclose(pipe);
-}
-
 // The SVG is well-formed XML, draws text as glyph outlines rather than naming a font, and
 // rendered by librsvg it matches the PNG within a small tolerance.
 TEST(RenderChart, SvgIsXmlAndMatchesThePng) {
@@ -222,12 +213,12 @@ TEST(RenderChart, SvgIsXmlAndMatchesThePng) {
   const std::string svg_path = directory + "/chart.svg";
   testing::write_file(svg_path, svg.bytes);
   std::string output;
-  EXPECT_EQ(run_command("xmllint --noout " + svg_path + " 2>&1", output), 0) << output;
+  EXPECT_EQ(run_shell("xmllint --noout " + svg_path + " 2>&1", output), 0) << output;
   EXPECT_EQ(svg.bytes.find("font-family"), std::string::npos);
   EXPECT_NE(svg.bytes.find("width=\"800pt\""), std::string::npos);
 
   const std::string converted = directory + "/from-svg.png";
-  ASSERT_EQ(run_command("rsvg-convert -w 800 -h 600 -o " + converted + " " + svg_path + " 2>&1",
+  ASSERT_EQ(run_shell("rsvg-convert -w 800 -h 600 -o " + converted + " " + svg_path + " 2>&1",
                         output),
             0)
       << output;
@@ -264,7 +255,7 @@ TEST(RenderChart, PdfIsOnePageOfThePageSize) {
   const std::string path = directory + "/chart.pdf";
   testing::write_file(path, pdf.bytes);
   std::string output;
-  ASSERT_EQ(run_command("pdfinfo -isodates " + path + " 2>&1", output), 0) << output;
+  ASSERT_EQ(run_shell("pdfinfo -isodates " + path + " 2>&1", output), 0) << output;
   EXPECT_TRUE(std::regex_search(output, std::regex("Pages:\\s+1\n"))) << output;
   EXPECT_TRUE(std::regex_search(output, std::regex("Page size:\\s+800 x 600 pts"))) << output;
   EXPECT_TRUE(std::regex_search(output, std::regex("CreationDate:\\s+2023-11-14T22:13:20"))) << output;

@@ -77,6 +77,13 @@ std::string source_root();
 /// A fresh empty directory under the build tree for a test's files.
 std::string make_scratch_directory(const std::string& test_name);
 
+/// The lines of `text`, without their newlines (a last line without one counts too).
+std::vector<std::string> lines_of(const std::string& text);
+
+/// Runs `command` with /bin/sh; returns its wait status (0: exited with 0) and puts its
+/// standard output in `output`. For the tools that check output files (xmllint, pdfinfo).
+int run_shell(const std::string& command, std::string& output);
+
 /// The whole content of a file ("" if it cannot be read).
 std::string read_file(const std::string& path);
 
