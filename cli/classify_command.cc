@@ -1,11 +1,8 @@
 #include "classify_command.h"
 
-#include <fcntl.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cstring>
-#include <iostream>
 #include <memory>
 
 #include "core/liftability.h"
@@ -151,7 +148,6 @@ int classify_stream(const ClassifyOptions& options) {
     return kUsageError;
   }
   const std::string& path = *options.input;
-  const bool from_stdin = path == "-";
   std::string why;
   const std::optional<io::InputFormat> input_format =
       io::choose_input_format(path, options.input_format, why);
@@ -162,31 +158,26 @@ int classify_stream(const ClassifyOptions& options) {
   const io::OutputFormat format = options.format ? *io::output_format_from_name(*options.format)
                                                  : io::output_format_for(*input_format);
 
-  int input_fd = STDIN_FILENO;
-  if (!from_stdin) {
-    input_fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (input_fd < 0) {
-      print_error("cannot read " + path + ": " + std::strerror(errno));
-      return kFileError;
-    }
+  const io::InputFile input(path);
+  if (!input.ok()) {
+    print_error(input.error());
+    return kFileError;
   }
   Destination destination(options.output);
   if (destination.open_failed()) {
     print_error(destination.open_error());
-    if (!from_stdin) ::close(input_fd);
     return kFileError;
   }
 
   io::OutputSink sink(destination.fd());
   // Flush before waiting for input, so a pipeline sees each row as soon as it is done.
-  io::LineReader reader(input_fd, [&sink] { sink.flush(); });
+  io::LineReader reader(input.fd(), [&sink] { sink.flush(); });
   const auto writer = io::make_result_writer(format, sink, options.keep_going);
   ClassifyingVisitor visitor(*writer, sink, options.keep_going);
   writer->begin();
   const io::ReadOutcome outcome =
-      io::read_grasps(reader, *input_format, from_stdin ? "<stdin>" : path, visitor);
+      io::read_grasps(reader, *input_format, input.name(), visitor);
   writer->end();
-  if (!from_stdin) ::close(input_fd);
 
   sink.flush();  // what was written comes out before any message about the input
   int status = visitor.had_bad_record() ? kBadInputData : kSuccess;

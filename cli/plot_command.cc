@@ -1,11 +1,5 @@
 #include "plot_command.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-#include <iostream>
 #include <memory>
 
 #include "core/chart.h"
@@ -118,30 +112,24 @@ int run_plot(const PlotOptions& options) {
   const std::optional<ChartDestination> destination = chart_destination(output, stem_of(path));
   if (!destination) return kUsageError;
 
-  int input_fd = STDIN_FILENO;
-  if (!from_stdin) {
-    input_fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (input_fd < 0) {
-      print_error("cannot read " + path + ": " + std::strerror(errno));
-      return kFileError;
-    }
+  const io::InputFile input(path);
+  if (!input.ok()) {
+    print_error(input.error());
+    return kFileError;
   }
   std::unique_ptr<io::AtomicFile> file;
   if (destination->path != "-") {
     file = std::make_unique<io::AtomicFile>(destination->path);
     if (!file->ok()) {
       print_error(file->error());
-      if (!from_stdin) ::close(input_fd);
       return kFileError;
     }
   }
 
   ChartBuilder builder;
   ChartingVisitor visitor(builder, options.keep_going);
-  io::LineReader reader(input_fd);
-  const io::ReadOutcome outcome =
-      io::read_grasps(reader, *input_format, from_stdin ? "<stdin>" : path, visitor);
-  if (!from_stdin) ::close(input_fd);
+  io::LineReader reader(input.fd());
+  const io::ReadOutcome outcome = io::read_grasps(reader, *input_format, input.name(), visitor);
   switch (outcome.kind) {
     case io::ReadOutcome::Kind::finished:
     case io::ReadOutcome::Kind::stopped:
@@ -190,8 +178,8 @@ int run_plot(const PlotOptions& options) {
                   (from_stdin ? std::string("standard input") : base_name(path));
   }
   if (chart.grasp_count == 0) {
-    std::cerr << "iglic: " << (from_stdin ? std::string("standard input") : path)
-              << " holds no grasps: drawing the bare chart\n";
+    print_error((from_stdin ? std::string("standard input") : path) +
+                " holds no grasps: drawing the bare chart");
   }
   const int written = write_chart(chart, output, *destination, file.get());
   return written != kSuccess ? written : status;

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <utility>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace iglic::io {
@@ -95,6 +96,21 @@ int LineReader::next_byte_after_refill() {
   if (!started_) skip_byte_order_mark();
   if (begin_ == end_ && !fill()) return -1;
   return next_byte();
+}
+
+InputFile::InputFile(const std::string& path) : standard_input_(path == "-") {
+  if (standard_input_) {
+    fd_ = STDIN_FILENO;
+    name_ = "<stdin>";
+    return;
+  }
+  name_ = path;
+  fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd_ < 0) error_ = "cannot read " + path + ": " + std::strerror(errno);
+}
+
+InputFile::~InputFile() {
+  if (fd_ >= 0 && !standard_input_) ::close(fd_);
 }
 
 bool OutputSink::flush() {

@@ -68,6 +68,30 @@ class LineReader {
   int read_errno_{0};
 };
 
+/// The input of a batch: a file opened for reading, or standard input for "-". Closes the
+/// file when it goes.
+class InputFile {
+ public:
+  explicit InputFile(const std::string& path);
+  ~InputFile();
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
+
+  bool ok() const { return fd_ >= 0; }
+  int fd() const { return fd_; }
+  /// `cannot read grasps.csv: No such file or directory`, when !ok().
+  const std::string& error() const { return error_; }
+  /// How messages name the input: its path, or `<stdin>`.
+  const std::string& name() const { return name_; }
+  bool is_standard_input() const { return standard_input_; }
+
+ private:
+  int fd_{-1};
+  bool standard_input_{false};
+  std::string name_;
+  std::string error_;
+};
+
 /// A buffered writer to a file descriptor. After the first failed write it drops further
 /// output and remembers why: a closed pipe (the reader has gone, as with `| head`) or any
 /// other error (a full disk).
