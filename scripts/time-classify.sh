@@ -16,14 +16,7 @@ iglic=$PWD/build/release/iglic
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# Deterministic rows over the chart and a margin outside it, 17 significant digits.
-awk -v n="$rows" 'BEGIN {
-  srand(1); pi = atan2(0, -1)
-  print "psi1,psi2,ratio,tg_ratio"
-  for (i = 0; i < n; i++)
-    printf "%.17g,%.17g,%.17g,%.17g\n", pi/2 - 0.1 + rand()*(pi + 0.2), -pi/2 - 0.1 + rand()*(pi + 0.2),
-      -2.5 + 5*rand(), -rand()
-}' > "$work/in.csv"
+scripts/random-grasps.sh "$rows" > "$work/in.csv"
 # The numpy script names the tg_ratio column rho_g.
 sed '1s/tg_ratio/rho_g/' "$work/in.csv" > "$work/peer.csv"
 

@@ -20,18 +20,8 @@ iglic=$PWD/build/release/iglic
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# Deterministic grasps over the chart and a margin outside it, 17 significant digits.
-make_grasps() {
-  awk -v n="$1" 'BEGIN {
-    srand(1); pi = atan2(0, -1)
-    print "psi1,psi2,ratio,tg_ratio"
-    for (i = 0; i < n; i++)
-      printf "%.17g,%.17g,%.17g,%.17g\n", pi/2 - 0.1 + rand()*(pi + 0.2),
-        -pi/2 - 0.1 + rand()*(pi + 0.2), -2.5 + 5*rand(), -rand()
-  }'
-}
-make_grasps 10 > "$work/g10.csv"
-make_grasps 100000 > "$work/g100k.csv"
+scripts/random-grasps.sh 10 > "$work/g10.csv"
+scripts/random-grasps.sh 100000 > "$work/g100k.csv"
 
 names=() commands=()
 add() { names+=("$1"); commands+=("$2"); }
