@@ -163,8 +163,7 @@ CLI::App& add_chart_command(CLI::App& app, ChartCommandOptions& options) {
       "  iglic chart --ratios -2,-1,-0.6,0,0.6,1,2 --degrees -o family.pdf\n"
       "\n"
       "Without -o the chart goes to chart.png (or chart.svg, chart.pdf with --format).\n"
-      "Exit status: 0 success, 1 usage error, 2 bad input data, 3 a file cannot be read or "
-      "written.");
+      + std::string(kExitStatusHelp));
   return command;
 }
 

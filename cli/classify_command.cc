@@ -243,8 +243,7 @@ CLI::App& add_classify_command(CLI::App& app, ClassifyOptions& options) {
       "  iglic classify --input samples/paper-grasps.csv\n"
       "  generate-grasps | iglic classify --input - --input-format csv | head\n"
       "\n"
-      "Exit status: 0 success, 1 usage error, 2 bad input data, 3 a file cannot be read or "
-      "written.");
+      + std::string(kExitStatusHelp));
   return command;
 }
 

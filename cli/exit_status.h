@@ -11,4 +11,9 @@ enum ExitStatus : int {
   kInternalError = 70,  ///< A bug in iglic (EX_SOFTWARE); please report it.
 };
 
+/// The statuses as every --help ends with them.
+inline constexpr const char* kExitStatusHelp =
+    "Exit status: 0 success, 1 usage error, 2 bad input data, 3 a file cannot be read or "
+    "written.";
+
 }  // namespace iglic::cli

@@ -33,8 +33,7 @@ int main(int argc, char** argv) {
         "  iglic classify --psi1 pi --psi2 -pi/4 --ratio -0.75 --tg-ratio -0.5\n"
         "  iglic classify --input samples/paper-grasps.csv\n"
         "\n"
-        "Exit status: 0 success, 1 usage error, 2 bad input data, 3 a file cannot be read or "
-        "written.");
+        + std::string(iglic::cli::kExitStatusHelp));
 
     iglic::cli::ClassifyOptions classify_options;
     CLI::App& classify = iglic::cli::add_classify_command(app, classify_options);

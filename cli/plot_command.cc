@@ -84,8 +84,7 @@ CLI::App& add_plot_command(CLI::App& app, PlotOptions& options) {
       "chart (slide) are listed beside it. Over 30 grasps the names are left off, over 6\n"
       "distinct ratios the grasps' own curves. Without -o the chart goes to GRASPS's name\n"
       "with .png (or the --format's extension) in the working directory.\n"
-      "Exit status: 0 success, 1 usage error, 2 bad input data, 3 a file cannot be read or "
-      "written.");
+      + std::string(kExitStatusHelp));
   return command;
 }
 
