@@ -64,6 +64,26 @@ void write_file(const std::string& path, const std::string& content) {
   stream << content;
 }
 
+namespace {
+
+// Starts iglic with `arguments` from `directory` (the source root when empty), its standard
+// streams arranged by `actions`, which it then destroys. Returns posix_spawn's error.
+int spawn_iglic(const std::vector<std::string>& arguments, const std::string& directory,
+                posix_spawn_file_actions_t& actions, pid_t& pid) {
+  const std::string working_directory = directory.empty() ? source_root() : directory;
+  posix_spawn_file_actions_addchdir_np(&actions, working_directory.c_str());
+  std::vector<std::string> argv_storage{IGLIC_BINARY};
+  argv_storage.insert(argv_storage.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (std::string& argument : argv_storage) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+  const int error = posix_spawn(&pid, IGLIC_BINARY, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return error;
+}
+
+}  // namespace
+
 ProcessResult run_iglic(const std::vector<std::string>& arguments,
                         const std::string& standard_input, const std::string& directory) {
   // iglic may exit before reading all its input (a usage error); writing on must then fail
@@ -82,19 +102,8 @@ ProcessResult run_iglic(const std::vector<std::string>& arguments,
                        err_pipe[1]}) {
     posix_spawn_file_actions_addclose(&actions, fd);
   }
-  const std::string working_directory = directory.empty() ? source_root() : directory;
-  posix_spawn_file_actions_addchdir_np(&actions, working_directory.c_str());
-
-  std::vector<std::string> argv_storage{IGLIC_BINARY};
-  argv_storage.insert(argv_storage.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (std::string& argument : argv_storage) argv.push_back(argument.data());
-  argv.push_back(nullptr);
-
   pid_t pid = 0;
-  const int spawn_error =
-      posix_spawn(&pid, IGLIC_BINARY, &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const int spawn_error = spawn_iglic(arguments, directory, actions, pid);
   close(in_pipe[0]);
   close(out_pipe[1]);
   close(err_pipe[1]);
@@ -171,17 +180,7 @@ IglicProcess::IglicProcess(const std::vector<std::string>& arguments, const Opti
   posix_spawn_file_actions_adddup2(&actions, output_file >= 0 ? output_file : out_pipe[1],
                                    STDOUT_FILENO);
   posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
-  const std::string working_directory =
-      options.directory.empty() ? source_root() : options.directory;
-  posix_spawn_file_actions_addchdir_np(&actions, working_directory.c_str());
-  std::vector<std::string> argv_storage{IGLIC_BINARY};
-  argv_storage.insert(argv_storage.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (std::string& argument : argv_storage) argv.push_back(argument.data());
-  argv.push_back(nullptr);
-  const int spawn_error =
-      posix_spawn(&pid_, IGLIC_BINARY, &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const int spawn_error = spawn_iglic(arguments, options.directory, actions, pid_);
   close(in_pipe[0]);
   close(out_pipe[1]);
   close(err_pipe[1]);
