@@ -49,3 +49,8 @@ iglic_add_test(plot_tests cli/plot_command_test.cc)
 add_test(NAME core_includes_only_eigen
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/src/core
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_includes.cmake)
+
+# Output bytes are deliberate: every recorded run must hash as tests/golden/outputs.sha256.
+add_test(NAME golden_outputs
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-golden.sh $<TARGET_FILE:iglic>)
+set_tests_properties(golden_outputs PROPERTIES TIMEOUT 600)
