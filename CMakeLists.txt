@@ -34,15 +34,36 @@ if(IGLIC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The core: the mechanics and the chart's geometry as data. Eigen only.
+# Layers, each a library with its own include root (src/<layer>/include, headers included
+# as "iglic/<layer>/..."), its sources private, and links in one direction only:
+#   core (Eigen) <- figure <- render (Cairo, libpng, fontconfig)
+#   core <- io (nlohmann-json)          cli (CLI11) -> all
+# A layer cannot reach the headers of a layer it does not link, and the libraries it must
+# not use are shadowed by guard headers that stop the compile (src/layer_guards.cmake).
+include(src/layer_guards.cmake)
+iglic_layer_guard(iglic_core_guard core nlohmann cli11 cairo libpng fontconfig)
+iglic_layer_guard(iglic_figure_guard figure nlohmann cli11 cairo libpng fontconfig)
+iglic_layer_guard(iglic_io_guard io cli11 cairo libpng fontconfig)
+iglic_layer_guard(iglic_render_guard render nlohmann cli11)
+
+# The core: the mechanics and the chart's geometry. Eigen only.
 add_library(iglic_core STATIC
   src/core/angles.cc
-  src/core/chart.cc
+  src/core/chart_geometry.cc
   src/core/liftability.cc
+  src/core/number_format.cc
+  src/core/outcome.cc
   src/core/wrench.cc
 )
-target_include_directories(iglic_core PUBLIC src)
-target_link_libraries(iglic_core PUBLIC Eigen3::Eigen PRIVATE iglic_warnings)
+target_include_directories(iglic_core PUBLIC src/core/include)
+target_link_libraries(iglic_core PUBLIC Eigen3::Eigen PRIVATE iglic_core_guard iglic_warnings)
+
+# What each picture shows, as plain data: the chart's curves, labels, markers and notes.
+add_library(iglic_figure STATIC
+  src/figure/chart_figure.cc
+)
+target_include_directories(iglic_figure PUBLIC src/figure/include)
+target_link_libraries(iglic_figure PUBLIC iglic_core PRIVATE iglic_figure_guard iglic_warnings)
 
 # Reading grasps and writing results: CSV, JSON Lines, JSON, text.
 add_library(iglic_io STATIC
@@ -54,14 +75,18 @@ add_library(iglic_io STATIC
   src/io/streams.cc
   src/io/text_quote.cc
 )
-target_link_libraries(iglic_io PUBLIC iglic_core PRIVATE nlohmann_json::nlohmann_json iglic_warnings)
+target_include_directories(iglic_io PUBLIC src/io/include PRIVATE src/io)
+target_link_libraries(iglic_io PUBLIC iglic_core
+                      PRIVATE nlohmann_json::nlohmann_json iglic_io_guard iglic_warnings)
 
-# Drawing the chart with Cairo: PNG, SVG, PDF, off-screen.
+# Drawing figures with Cairo: PNG, SVG, PDF, off-screen.
 add_library(iglic_render STATIC
   src/render/chart_renderer.cc
 )
-target_link_libraries(iglic_render PUBLIC iglic_core PRIVATE PkgConfig::Cairo PkgConfig::PNG
-                      PkgConfig::Fontconfig iglic_warnings)
+target_include_directories(iglic_render PUBLIC src/render/include PRIVATE src/render)
+target_link_libraries(iglic_render PUBLIC iglic_figure
+                      PRIVATE PkgConfig::Cairo PkgConfig::PNG PkgConfig::Fontconfig
+                              iglic_render_guard iglic_warnings)
 
 # The command line.
 add_executable(iglic

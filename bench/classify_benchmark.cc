@@ -8,12 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "core/angles.h"
-#include "core/liftability.h"
-#include "io/grasp_reader.h"
-#include "io/number_text.h"
-#include "io/result_writer.h"
-#include "io/streams.h"
+#include "iglic/core/angles.h"
+#include "iglic/core/liftability.h"
+#include "iglic/io/grasp_reader.h"
+#include "iglic/core/number_format.h"
+#include "iglic/io/number_text.h"
+#include "iglic/io/result_writer.h"
+#include "iglic/io/streams.h"
 
 namespace {
 
@@ -48,7 +49,7 @@ void BM_AppendNumber(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     out.clear();
-    iglic::io::append_number(out, grasps[i++ & 4095].psi1);
+    iglic::append_number(out, grasps[i++ & 4095].psi1);
     benchmark::DoNotOptimize(out.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
@@ -61,7 +62,7 @@ void BM_CsvBatch(benchmark::State& state) {
   std::string csv = "psi1,psi2,ratio,tg_ratio\n";
   for (const auto& grasp : grasps) {
     for (const double value : {grasp.psi1, grasp.psi2, grasp.ratio, *grasp.tg_ratio}) {
-      iglic::io::append_number(csv, value);
+      iglic::append_number(csv, value);
       csv += ',';
     }
     csv.back() = '\n';

@@ -10,8 +10,8 @@
 #include <memory>
 
 #include "exit_status.h"
-#include "io/number_text.h"
-#include "io/streams.h"
+#include "iglic/io/number_text.h"
+#include "iglic/io/streams.h"
 #include "messages.h"
 
 namespace iglic::cli {
@@ -117,7 +117,7 @@ std::int64_t document_time() {
   return seconds;
 }
 
-int write_chart(const Chart& chart, const ChartOutputOptions& options,
+int write_chart(const figure::Chart& chart, const ChartOutputOptions& options,
                 const ChartDestination& destination, io::AtomicFile* file) {
   render::PageOptions page;
   page.width = options.width;
@@ -173,7 +173,7 @@ int run_chart(const ChartCommandOptions& options) {
     print_error("give either --ratio or --ratios, not both");
     return kUsageError;
   }
-  iglic::ChartOptions chart_options;
+  figure::ChartOptions chart_options;
   if (options.ratio) {
     const std::optional<double> ratio = parse_ratio(*options.ratio, "--ratio");
     if (!ratio) return kBadInputData;
@@ -196,7 +196,7 @@ int run_chart(const ChartCommandOptions& options) {
     chart_options.title = *output.title;
   } else {
     chart_options.title = "Initial Grasp Liftability Chart";
-    if (chart_options.shaded_ratio) chart_options.title += " for " + curve_label(*chart_options.shaded_ratio);
+    if (chart_options.shaded_ratio) chart_options.title += " for " + figure::curve_label(*chart_options.shaded_ratio);
   }
 
   const std::optional<ChartDestination> destination = chart_destination(output, "chart");
@@ -209,7 +209,7 @@ int run_chart(const ChartCommandOptions& options) {
       return kFileError;
     }
   }
-  const Chart chart = ChartBuilder().finish(chart_options);
+  const figure::Chart chart = figure::ChartBuilder().finish(chart_options);
   return write_chart(chart, output, *destination, file.get());
 }
 

@@ -10,9 +10,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/chart.h"
-#include "io/atomic_file.h"
-#include "render/chart_renderer.h"
+#include "iglic/figure/chart_figure.h"
+#include "iglic/io/atomic_file.h"
+#include "iglic/render/chart_renderer.h"
 
 namespace iglic::cli {
 
@@ -66,7 +66,7 @@ std::optional<double> parse_ratio(const std::string& text, const std::string& fl
 /// the destination's temporary file, opened before any input was read so that an
 /// unwritable directory is reported first; null for standard output. Returns the exit
 /// status.
-int write_chart(const Chart& chart, const ChartOutputOptions& options,
+int write_chart(const figure::Chart& chart, const ChartOutputOptions& options,
                 const ChartDestination& destination, io::AtomicFile* file);
 
 /// The PDF date: SOURCE_DATE_EPOCH when it holds a number of seconds, else a fixed date.

@@ -4,14 +4,15 @@
 
 #include <cstring>
 #include <memory>
+#include <utility>
 
-#include "core/liftability.h"
+#include "iglic/core/liftability.h"
 #include "exit_status.h"
-#include "io/atomic_file.h"
-#include "io/grasp_reader.h"
-#include "io/number_text.h"
-#include "io/result_writer.h"
-#include "io/streams.h"
+#include "iglic/io/atomic_file.h"
+#include "iglic/io/grasp_reader.h"
+#include "iglic/io/number_text.h"
+#include "iglic/io/result_writer.h"
+#include "iglic/io/streams.h"
 #include "messages.h"
 
 namespace iglic::cli {
@@ -119,13 +120,16 @@ int classify_one(const ClassifyOptions& options) {
   input.grasp.psi2 = *psi2;
   input.grasp.ratio = *ratio;
   if (const auto invalid = grasp_configuration_error(input.grasp)) {
-    const std::string flag = invalid->field == "tg_ratio" ? "--tg-ratio"
-                                                          : "--" + std::string(invalid->field);
-    const std::optional<std::string>& text = invalid->field == "psi1"    ? options.psi1
-                                             : invalid->field == "psi2"  ? options.psi2
-                                             : invalid->field == "ratio" ? options.ratio
-                                                                         : options.tg_ratio;
-    print_error(flag + ": " + *text + " " + std::string(invalid->requirement));
+    const auto [flag, text] = [&]() -> std::pair<std::string_view, const std::string&> {
+      switch (invalid->field) {
+        case GraspField::psi1: return {"--psi1", *options.psi1};
+        case GraspField::psi2: return {"--psi2", *options.psi2};
+        case GraspField::ratio: return {"--ratio", *options.ratio};
+        case GraspField::tg_ratio: return {"--tg-ratio", *options.tg_ratio};
+      }
+      return {"--tg-ratio", *options.tg_ratio};
+    }();
+    print_error(std::string(flag) + ": " + text + " " + std::string(invalid->requirement));
     return kBadInputData;
   }
 

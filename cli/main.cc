@@ -10,7 +10,7 @@
 #include "chart_command.h"
 #include "classify_command.h"
 #include "exit_status.h"
-#include "io/atomic_file.h"
+#include "iglic/io/atomic_file.h"
 #include "plot_command.h"
 
 int main(int argc, char** argv) {

@@ -2,11 +2,11 @@
 
 #include <memory>
 
-#include "core/chart.h"
+#include "iglic/figure/chart_figure.h"
 #include "exit_status.h"
-#include "io/atomic_file.h"
-#include "io/grasp_reader.h"
-#include "io/streams.h"
+#include "iglic/io/atomic_file.h"
+#include "iglic/io/grasp_reader.h"
+#include "iglic/io/streams.h"
 #include "messages.h"
 
 namespace iglic::cli {
@@ -15,7 +15,7 @@ namespace {
 // Adds each grasp to the chart as it is read; bad records follow classify's policy.
 class ChartingVisitor : public io::GraspVisitor {
  public:
-  ChartingVisitor(ChartBuilder& builder, bool keep_going)
+  ChartingVisitor(figure::ChartBuilder& builder, bool keep_going)
       : builder_(builder), keep_going_(keep_going) {}
 
   bool on_grasp(const io::GraspInput& input) override {
@@ -33,7 +33,7 @@ class ChartingVisitor : public io::GraspVisitor {
   bool had_bad_record() const { return had_bad_record_; }
 
  private:
-  ChartBuilder& builder_;
+  figure::ChartBuilder& builder_;
   bool keep_going_;
   bool had_bad_record_{false};
 };
@@ -125,7 +125,7 @@ int run_plot(const PlotOptions& options) {
     }
   }
 
-  ChartBuilder builder;
+  figure::ChartBuilder builder;
   ChartingVisitor visitor(builder, options.keep_going);
   io::LineReader reader(input.fd());
   const io::ReadOutcome outcome = io::read_grasps(reader, *input_format, input.name(), visitor);
@@ -147,7 +147,7 @@ int run_plot(const PlotOptions& options) {
 
   // The command line first, then the JSON document, then the defaults.
   const io::ChartSettings& settings = outcome.settings;
-  iglic::ChartOptions chart_options;
+  figure::ChartOptions chart_options;
   if (ratios) {
     chart_options.ratios = *ratios;
   } else if (settings.ratios) {
@@ -157,8 +157,8 @@ int run_plot(const PlotOptions& options) {
   if (output.shade) {
     if (builder.grasp_ratios().size() != 1) {
       print_error("--shade shades region B4 for one ratio, but the grasps on the chart have " +
-                        (builder.grasp_ratios().size() > kMaxGraspCurves
-                             ? "more than " + std::to_string(kMaxGraspCurves)
+                        (builder.grasp_ratios().size() > figure::kMaxGraspCurves
+                             ? "more than " + std::to_string(figure::kMaxGraspCurves)
                              : std::to_string(builder.grasp_ratios().size())) +
                         " distinct ratios");
       return kUsageError;
@@ -170,7 +170,7 @@ int run_plot(const PlotOptions& options) {
   } else if (settings.title) {
     chart_options.title = *settings.title;
   }
-  Chart chart = std::move(builder).finish(chart_options);
+  figure::Chart chart = std::move(builder).finish(chart_options);
   if (!output.title && !settings.title) {
     chart.title = "Initial Grasp Liftability Chart: " + std::to_string(chart.grasp_count) +
                   (chart.grasp_count == 1 ? " grasp" : " grasps") + " from " +

@@ -8,47 +8,61 @@ target_compile_definitions(iglic_test_support PUBLIC
   IGLIC_BINARY="$<TARGET_FILE:iglic>"
   IGLIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IGLIC_TEST_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+target_link_libraries(iglic_test_support PRIVATE iglic_warnings)
 add_dependencies(iglic_test_support iglic)
 
-# One GoogleTest executable per module; each file is that module's specification.
+# One GoogleTest executable per layer, linking that layer and what it is allowed to see,
+# under the layer's guard: the core's tests see the core and Eigen only. Each file is its
+# module's specification.
 function(iglic_add_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE iglic_io iglic_test_support GTest::gtest_main
-                        nlohmann_json::nlohmann_json
-                        iglic_warnings)
+  cmake_parse_arguments(PARSE_ARGV 1 test "" "" "SOURCES;LINKS")
+  add_executable(${name} ${test_SOURCES})
+  target_link_libraries(${name} PRIVATE ${test_LINKS} GTest::gtest_main iglic_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
 iglic_add_test(core_tests
-  core/angles_test.cc
-  core/boundary_tolerance_test.cc
-  core/liftability_test.cc
-  core/wrench_test.cc
-)
+  SOURCES core/angles_test.cc
+          core/boundary_tolerance_test.cc
+          core/chart_geometry_test.cc
+          core/liftability_test.cc
+          core/wrench_test.cc
+  LINKS iglic_core iglic_core_guard)
+iglic_add_test(figure_tests
+  SOURCES figure/chart_figure_test.cc
+  LINKS iglic_figure iglic_figure_guard)
 iglic_add_test(io_tests
-  io/atomic_file_test.cc
-  io/explain_test.cc
-  io/number_text_test.cc
-  io/grasp_reader_test.cc
-  io/result_writer_test.cc
-  io/streams_test.cc
-)
+  SOURCES io/atomic_file_test.cc
+          io/explain_test.cc
+          io/number_text_test.cc
+          io/grasp_reader_test.cc
+          io/result_writer_test.cc
+          io/streams_test.cc
+  # nlohmann-json reads the writers' output back, independently of iglic's own readers.
+  LINKS iglic_io iglic_io_guard iglic_test_support nlohmann_json::nlohmann_json)
+iglic_add_test(render_tests
+  SOURCES render/chart_renderer_test.cc
+  LINKS iglic_render iglic_render_guard iglic_test_support PkgConfig::Cairo)
 iglic_add_test(cli_tests
-  cli/bad_input_corpus_test.cc
-  cli/classify_command_test.cc
-  cli/output_safety_test.cc
-)
+  SOURCES cli/bad_input_corpus_test.cc
+          cli/classify_command_test.cc
+          cli/output_safety_test.cc
+  LINKS iglic_io iglic_test_support)
+iglic_add_test(plot_tests
+  SOURCES cli/plot_command_test.cc
+  LINKS iglic_test_support)
 
-# The chart: its data, its drawing, and the plot and chart commands.
-iglic_add_test(chart_tests core/chart_test.cc)
-iglic_add_test(render_tests render/chart_renderer_test.cc)
-target_link_libraries(render_tests PRIVATE iglic_render PkgConfig::Cairo)
-iglic_add_test(plot_tests cli/plot_command_test.cc)
+# The layers hold: each probe is a file of one layer that includes what the layer must not
+# use, and must fail to compile, for the guard's reason or because the header is not on the
+# layer's include path; each layer's control probe, which includes only what it may, must
+# compile. See layering/CMakeLists.txt.
+add_subdirectory(layering)
 
-# The core must not see JSON, Cairo or CLI11: a stray include is a failing test.
-add_test(NAME core_includes_only_eigen
-  COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/src/core
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_includes.cmake)
+# Includes name headers by their include root, never by a path relative to the file, which
+# would walk around the layers.
+add_test(NAME includes_use_include_roots
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_includes.cmake)
 
 # Output bytes are deliberate: every recorded run must hash as tests/golden/outputs.sha256.
 add_test(NAME golden_outputs

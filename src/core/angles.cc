@@ -1,4 +1,4 @@
-#include "core/angles.h"
+#include "iglic/core/angles.h"
 
 #include <cassert>
 #include <cmath>

@@ -1,46 +1,61 @@
-#include "core/liftability.h"
+#include "iglic/core/liftability.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
-#include "core/angles.h"
-#include "core/tolerance.h"
+#include "iglic/core/angles.h"
+#include "iglic/core/tolerance.h"
 
 namespace iglic {
 
-std::string_view outcome_name(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::slide: return "slide";
-    case Outcome::jam: return "jam";
-    case Outcome::break3: return "break3";
-    case Outcome::break4: return "break4";
-    case Outcome::break34: return "break34";
-    case Outcome::break3or4: return "break3or4";
+std::string_view grasp_field_name(GraspField field) {
+  switch (field) {
+    case GraspField::psi1: return "psi1";
+    case GraspField::psi2: return "psi2";
+    case GraspField::ratio: return "ratio";
+    case GraspField::tg_ratio: return "tg_ratio";
   }
-  assert(false && "unknown Outcome");
+  assert(false && "unknown GraspField");
   return "";
+}
+
+double grasp_field_value(const GraspConfiguration& grasp, GraspField field) {
+  switch (field) {
+    case GraspField::psi1: return grasp.psi1;
+    case GraspField::psi2: return grasp.psi2;
+    case GraspField::ratio: return grasp.ratio;
+    case GraspField::tg_ratio: return *grasp.tg_ratio;
+  }
+  assert(false && "unknown GraspField");
+  return 0.0;
 }
 
 std::optional<GraspConfigurationError> grasp_configuration_error(
     const GraspConfiguration& grasp) {
   constexpr std::string_view kFinite = "must be a finite number";
-  if (!std::isfinite(grasp.psi1)) return GraspConfigurationError{"psi1", kFinite};
-  if (!std::isfinite(grasp.psi2)) return GraspConfigurationError{"psi2", kFinite};
-  if (!std::isfinite(grasp.ratio)) return GraspConfigurationError{"ratio", kFinite};
+  if (!std::isfinite(grasp.psi1)) return GraspConfigurationError{GraspField::psi1, kFinite};
+  if (!std::isfinite(grasp.psi2)) return GraspConfigurationError{GraspField::psi2, kFinite};
+  if (!std::isfinite(grasp.ratio)) return GraspConfigurationError{GraspField::ratio, kFinite};
   if (grasp.tg_ratio) {
     const double tg_ratio = *grasp.tg_ratio;
-    if (!std::isfinite(tg_ratio)) return GraspConfigurationError{"tg_ratio", kFinite};
+    if (!std::isfinite(tg_ratio)) return GraspConfigurationError{GraspField::tg_ratio, kFinite};
     // Eq. (7): c30 = -rho_g mg and c40 = (1 + rho_g) mg must both be positive before the
     // fingers touch, or the object does not rest on the two support contacts.
     if (!(tg_ratio > -1.0 && tg_ratio < 0.0)) {
       return GraspConfigurationError{
-          "tg_ratio",
+          GraspField::tg_ratio,
           "must lie strictly between -1 and 0 (the weight's line of action must pass "
           "between the support contacts, inequality (7))"};
     }
   }
   return std::nullopt;
+}
+
+bool contact_3_can_break(double ratio) {
+  // Eq. (12) with n23 = -t2/t3 (5). Moment arms are in units of |t3|, so 1 is the scale.
+  return sign_with_tolerance(0.0 - ratio, 1.0) < 0;
 }
 
 bool inside_chart(double psi1, double psi2) {
@@ -78,7 +93,6 @@ LiftabilityResult classify(const GraspConfiguration& grasp) {
   // Eq. (5) and (6). The moment arms are in units of |t3|, so t2/t3 is a term of size
   // |ratio| next to one of size 1; sin(psi1 - psi2)/cos psi1 carries 1/|cos psi1|.
   result.n23 = 0.0 - ratio;  // not -ratio, which prints a ratio of 0 as n23 = -0
-  const int n23_sign = sign_with_tolerance(result.n23, 1.0);
   int n24_sign = 0;
   if (sign_with_tolerance(cos_psi1, 1.0) != 0) {
     result.n21 = -cos_psi2 / cos_psi1;
@@ -92,7 +106,7 @@ LiftabilityResult classify(const GraspConfiguration& grasp) {
     result.outcome = Outcome::slide;
     return result;
   }
-  result.in_b3 = n23_sign < 0;  // (12)
+  result.in_b3 = contact_3_can_break(ratio);  // (12)
   result.in_b4 = n24_sign < 0;  // (14)
   if (!result.in_b3 && !result.in_b4) {
     result.outcome = Outcome::jam;
@@ -110,8 +124,9 @@ LiftabilityResult classify(const GraspConfiguration& grasp) {
   const double rho_g = *grasp.tg_ratio;
   const double c30 = -rho_g;
   const double c40 = 1.0 + rho_g;
-  const double c2_breaking_3 = result.in_b3 ? -c30 / result.n23 : INFINITY;
-  const double c2_breaking_4 = result.in_b4 ? -c40 / *result.n24 : INFINITY;
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  const double c2_breaking_3 = result.in_b3 ? -c30 / result.n23 : kNever;
+  const double c2_breaking_4 = result.in_b4 ? -c40 / *result.n24 : kNever;
   if (result.in_b3) result.c2_breaking_3 = c2_breaking_3;
   if (result.in_b4) result.c2_breaking_4 = c2_breaking_4;
   const double c2_star = std::min(c2_breaking_3, c2_breaking_4);

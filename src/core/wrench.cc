@@ -1,11 +1,11 @@
-#include "core/wrench.h"
+#include "iglic/core/wrench.h"
 
 #include <cmath>
 
 #include <Eigen/SVD>
 
-#include "core/angles.h"
-#include "core/tolerance.h"
+#include "iglic/core/angles.h"
+#include "iglic/core/tolerance.h"
 
 namespace iglic {
 

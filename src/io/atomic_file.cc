@@ -1,4 +1,4 @@
-#include "io/atomic_file.h"
+#include "iglic/io/atomic_file.h"
 
 #include <atomic>
 #include <cerrno>

@@ -1,7 +1,6 @@
-#include "io/explain.h"
+#include "iglic/io/explain.h"
 
-#include "core/tolerance.h"
-#include "io/number_text.h"
+#include "iglic/core/number_format.h"
 
 namespace iglic::io {
 namespace {
@@ -43,7 +42,7 @@ std::string explain_classification(const GraspInput& input, const LiftabilityRes
 
   // Step 2.
   text += "2. n23 = -t2/t3 = " + number(result.n23) + ": ";
-  if (sign_with_tolerance(result.n23, 1.0) < 0) {
+  if (contact_3_can_break(ratio)) {
     text += "t2/t3 > 0, so C lies below the diagonal and contact 3 (left) can break wherever "
             "P is on the chart (B3).\n";
   } else {

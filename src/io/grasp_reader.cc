@@ -1,4 +1,4 @@
-#include "io/grasp_reader.h"
+#include "iglic/io/grasp_reader.h"
 
 #include <algorithm>
 #include <array>
@@ -11,8 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/number_text.h"
-#include "io/text_quote.h"
+#include "iglic/core/number_format.h"
+#include "iglic/io/number_text.h"
+#include "iglic/io/text_quote.h"
 
 namespace iglic::io {
 namespace {
@@ -104,12 +105,9 @@ class RecordBuilder {
     }
     if (!failed()) {
       if (const auto invalid = grasp_configuration_error(input_.grasp)) {
-        const Field field = *field_named(invalid->field);
+        const Field field = *field_named(grasp_field_name(invalid->field));
         std::string value;
-        append_number(value, field == Field::psi1    ? input_.grasp.psi1
-                             : field == Field::psi2  ? input_.grasp.psi2
-                             : field == Field::ratio ? input_.grasp.ratio
-                                                     : *input_.grasp.tg_ratio);
+        append_number(value, grasp_field_value(input_.grasp, invalid->field));
         fail(field_place(field) + ": " + value + " " + std::string(invalid->requirement));
       }
     }

@@ -1,4 +1,4 @@
-#include "io/number_text.h"
+#include "iglic/io/number_text.h"
 
 #include <array>
 #include <charconv>
@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <system_error>
 
-#include "core/angles.h"
-#include "io/text_quote.h"
+#include "iglic/core/angles.h"
+#include "iglic/io/text_quote.h"
 
 namespace iglic::io {
 namespace {
@@ -136,19 +136,6 @@ std::string describe_number_error(std::string_view text, NumberTextError error, 
       break;
   }
   return message;
-}
-
-void append_number(std::string& out, double value) {
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  out.append(buffer.data(), result.ptr);
-}
-
-void append_rounded_number(std::string& out, double value, int significant_digits) {
-  std::array<char, 48> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
-                                    std::chars_format::general, significant_digits);
-  out.append(buffer.data(), result.ptr);
 }
 
 }  // namespace iglic::io

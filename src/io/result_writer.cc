@@ -1,7 +1,8 @@
-#include "io/result_writer.h"
+#include "iglic/io/result_writer.h"
 
-#include "io/explain.h"
-#include "io/number_text.h"
+#include "iglic/io/explain.h"
+#include "iglic/core/number_format.h"
+#include "iglic/io/number_text.h"
 
 namespace iglic::io {
 namespace {

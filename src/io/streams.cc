@@ -1,4 +1,4 @@
-#include "io/streams.h"
+#include "iglic/io/streams.h"
 
 #include <cerrno>
 #include <cstring>

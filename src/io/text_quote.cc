@@ -1,4 +1,4 @@
-#include "io/text_quote.h"
+#include "iglic/io/text_quote.h"
 
 #include <array>
 

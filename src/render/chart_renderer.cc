@@ -1,4 +1,4 @@
-#include "render/chart_renderer.h"
+#include "iglic/render/chart_renderer.h"
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -111,7 +111,7 @@ constexpr double kLegendFont = 11;
 
 class ChartPainter {
  public:
-  ChartPainter(cairo_t* cairo, const Chart& chart, const PageOptions& page)
+  ChartPainter(cairo_t* cairo, const figure::Chart& chart, const PageOptions& page)
       : cairo_(cairo), chart_(chart), page_(page) {
     cairo_font_options_t* options = cairo_font_options_create();
     cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
@@ -235,22 +235,22 @@ class ChartPainter {
   // A few grasps are drawn over the curves, which step back in light grey; a crowd of
   // grasps is drawn under them, and the curves stay dark with a white halo to read on it.
   bool data_on_chart() const {
-    return !chart_.markers.empty() && chart_.density == MarkerDensity::few;
+    return !chart_.markers.empty() && chart_.density == figure::MarkerDensity::few;
   }
-  bool crowded() const { return chart_.density != MarkerDensity::few; }
+  bool crowded() const { return chart_.density != figure::MarkerDensity::few; }
   Rgb family_colour(double ratio) const {
     // With grasps on the chart the family steps back so that the data stand out.
     if (data_on_chart()) return ratio == 0.0 ? hex(0x7a7a7a) : hex(0x9c9c9c);
     return ratio == 0.0 ? kBlack : hex(0x4a4a4a);
   }
-  Rgb grasp_curve_colour(const GraspCurve& curve) const {
+  Rgb grasp_curve_colour(const figure::GraspCurve& curve) const {
     return curve.outcome ? outcome_colour(*curve.outcome) : kMixedOutcomes;
   }
   double marker_size() const {
     switch (chart_.density) {
-      case MarkerDensity::few: return 5.5;
-      case MarkerDensity::many: return 3.0;
-      case MarkerDensity::crowd: return 1.2;
+      case figure::MarkerDensity::few: return 5.5;
+      case figure::MarkerDensity::many: return 3.0;
+      case figure::MarkerDensity::crowd: return 1.2;
     }
     return 3.0;
   }
@@ -267,7 +267,7 @@ class ChartPainter {
     draw_grid();
     if (crowded()) draw_markers();
     cairo_set_line_join(cairo_, CAIRO_LINE_JOIN_ROUND);
-    for (const ChartCurve& curve : chart_.family) {
+    for (const figure::ChartCurve& curve : chart_.family) {
       trace(curve.points);
       if (crowded()) {
         set_colour(kWhite, 0.8);
@@ -282,7 +282,7 @@ class ChartPainter {
     const double dashes[] = {6.0, 4.0};
     cairo_set_dash(cairo_, dashes, 2, 0.0);
     cairo_set_line_width(cairo_, 1.7);
-    for (const GraspCurve& curve : chart_.grasp_curves) {
+    for (const figure::GraspCurve& curve : chart_.grasp_curves) {
       trace(curve.curve.points);
       if (crowded()) {
         cairo_set_dash(cairo_, nullptr, 0, 0.0);
@@ -328,11 +328,11 @@ class ChartPainter {
   void draw_grid() {
     set_colour(kGrid);
     cairo_set_line_width(cairo_, 0.8);
-    for (const ChartTick& tick : chart_.psi2_ticks) {
+    for (const figure::ChartTick& tick : chart_.psi2_ticks) {
       cairo_move_to(cairo_, x(tick.position), layout_.frame.y0);
       cairo_line_to(cairo_, x(tick.position), layout_.frame.y1);
     }
-    for (const ChartTick& tick : chart_.psi1_ticks) {
+    for (const figure::ChartTick& tick : chart_.psi1_ticks) {
       cairo_move_to(cairo_, layout_.frame.x0, y(tick.position));
       cairo_line_to(cairo_, layout_.frame.x1, y(tick.position));
     }
@@ -374,7 +374,7 @@ class ChartPainter {
     }
   }
   // Fills (and outlines) the current path as a marker of `outcome`.
-  void paint_marker_path(Outcome outcome, double s, MarkerDensity density) {
+  void paint_marker_path(Outcome outcome, double s, figure::MarkerDensity density) {
     if (outcome_shape(outcome) == Shape::cross) {
       set_colour(outcome_colour(outcome));
       cairo_set_line_width(cairo_, std::max(1.0, 0.35 * s));
@@ -382,20 +382,20 @@ class ChartPainter {
       return;
     }
     set_colour(outcome_colour(outcome));
-    if (density == MarkerDensity::crowd) {
+    if (density == figure::MarkerDensity::crowd) {
       cairo_fill(cairo_);
       return;
     }
     cairo_fill_preserve(cairo_);
     set_colour(hex(0x202020));
-    cairo_set_line_width(cairo_, density == MarkerDensity::few ? 0.9 : 0.5);
+    cairo_set_line_width(cairo_, density == figure::MarkerDensity::few ? 0.9 : 0.5);
     cairo_stroke(cairo_);
   }
   void draw_markers() {
     const double s = marker_size();
-    if (chart_.density == MarkerDensity::few) {
+    if (chart_.density == figure::MarkerDensity::few) {
       // Each on its own, in input order, so that a later grasp lies on top.
-      for (const ChartMarker& marker : chart_.markers) {
+      for (const figure::ChartMarker& marker : chart_.markers) {
         cairo_new_path(cairo_);
         trace_marker(outcome_shape(marker.outcome), x(marker.at.psi2), y(marker.at.psi1), s);
         paint_marker_path(marker.outcome, s, chart_.density);
@@ -406,7 +406,7 @@ class ChartPainter {
     for (const Outcome outcome : kLegendOrder) {
       cairo_new_path(cairo_);
       bool any = false;
-      for (const ChartMarker& marker : chart_.markers) {
+      for (const figure::ChartMarker& marker : chart_.markers) {
         if (marker.outcome != outcome) continue;
         trace_marker(outcome_shape(outcome), x(marker.at.psi2), y(marker.at.psi1), s);
         any = true;
@@ -416,9 +416,9 @@ class ChartPainter {
   }
   std::vector<Box> marker_boxes() const {
     std::vector<Box> boxes;
-    if (chart_.density != MarkerDensity::few) return boxes;  // too many to keep clear of
+    if (chart_.density != figure::MarkerDensity::few) return boxes;  // too many to keep clear of
     const double s = 1.3 * marker_size();
-    for (const ChartMarker& marker : chart_.markers) {
+    for (const figure::ChartMarker& marker : chart_.markers) {
       const double cx = x(marker.at.psi2);
       const double cy = y(marker.at.psi1);
       boxes.push_back({cx - s, cy - s, cx + s, cy + s});
@@ -443,7 +443,7 @@ class ChartPainter {
     if (!chart_.labelled_markers) return;
     use_font(kLabelFont);
     const double s = marker_size() + 4.0;
-    for (const ChartMarker& marker : chart_.markers) {
+    for (const figure::ChartMarker& marker : chart_.markers) {
       const double cx = x(marker.at.psi2);
       const double cy = y(marker.at.psi1);
       const double width = text_width(marker.name);
@@ -495,15 +495,15 @@ class ChartPainter {
         return px >= box.x0 && px <= box.x1 && py >= box.y0 && py <= box.y1;
       });
     };
-    for (const ChartCurve& curve : chart_.family) {
+    for (const figure::ChartCurve& curve : chart_.family) {
       if (hides(curve.points)) return true;
     }
-    for (const GraspCurve& curve : chart_.grasp_curves) {
+    for (const figure::GraspCurve& curve : chart_.grasp_curves) {
       if (hides(curve.curve.points)) return true;
     }
     return false;
   }
-  void place_curve_label(const ChartCurve& curve, const Rgb& colour, std::vector<Label>& labels,
+  void place_curve_label(const figure::ChartCurve& curve, const Rgb& colour, std::vector<Label>& labels,
                          std::vector<Box>& occupied) {
     use_font(kLabelFont);
     for (const std::string& text : curve.labels) {
@@ -521,14 +521,14 @@ class ChartPainter {
     }
   }
   void place_curve_labels(std::vector<Label>& labels, std::vector<Box>& occupied) {
-    for (const GraspCurve& curve : chart_.grasp_curves) {
+    for (const figure::GraspCurve& curve : chart_.grasp_curves) {
       // A grasp curve on top of a family curve is labelled once, by the family.
       const bool in_family =
           std::any_of(chart_.family.begin(), chart_.family.end(),
-                      [&](const ChartCurve& family) { return family.ratio == curve.curve.ratio; });
+                      [&](const figure::ChartCurve& family) { return family.ratio == curve.curve.ratio; });
       if (!in_family) place_curve_label(curve.curve, grasp_curve_colour(curve), labels, occupied);
     }
-    for (const ChartCurve& curve : chart_.family) {
+    for (const figure::ChartCurve& curve : chart_.family) {
       const Rgb colour = data_on_chart() ? hex(0x6a6a6a) : family_colour(curve.ratio);
       place_curve_label(curve, colour, labels, occupied);
     }
@@ -540,13 +540,13 @@ class ChartPainter {
     set_colour(kBlack);
     cairo_set_line_width(cairo_, 1.0);
     // Ticks point inwards, so that nothing but text is drawn outside the frame.
-    for (const ChartTick& tick : chart_.psi2_ticks) {
+    for (const figure::ChartTick& tick : chart_.psi2_ticks) {
       cairo_move_to(cairo_, x(tick.position), f.y1);
       cairo_line_to(cairo_, x(tick.position), f.y1 - 5);
       cairo_move_to(cairo_, x(tick.position), f.y0);
       cairo_line_to(cairo_, x(tick.position), f.y0 + 5);
     }
-    for (const ChartTick& tick : chart_.psi1_ticks) {
+    for (const figure::ChartTick& tick : chart_.psi1_ticks) {
       cairo_move_to(cairo_, f.x0, y(tick.position));
       cairo_line_to(cairo_, f.x0 + 5, y(tick.position));
       cairo_move_to(cairo_, f.x1, y(tick.position));
@@ -558,10 +558,10 @@ class ChartPainter {
     cairo_font_extents_t font;
     cairo_font_extents(cairo_, &font);
     double widest = 0;
-    for (const ChartTick& tick : chart_.psi2_ticks) {
+    for (const figure::ChartTick& tick : chart_.psi2_ticks) {
       show_text(tick.label, x(tick.position), f.y1 + 6 + font.ascent, 0.5, kText);
     }
-    for (const ChartTick& tick : chart_.psi1_ticks) {
+    for (const figure::ChartTick& tick : chart_.psi1_ticks) {
       widest = std::max(widest, text_width(tick.label));
       show_text(tick.label, f.x0 - 7, centred_baseline(y(tick.position)), 1.0, kText);
     }
@@ -650,7 +650,7 @@ class ChartPainter {
               std::string(outcome_description(outcome)), [&](double cx, double cy) {
                 cairo_new_path(cairo_);
                 trace_marker(outcome_shape(outcome), cx, cy, 5.0);
-                paint_marker_path(outcome, 5.0, MarkerDensity::few);
+                paint_marker_path(outcome, 5.0, figure::MarkerDensity::few);
               });
       }
     }
@@ -679,14 +679,14 @@ class ChartPainter {
         }
         if (chart_.grasp_curves_omitted) {
           entry("grasps' own C omitted",
-                "more than " + std::to_string(kMaxGraspCurves) + " distinct ratios",
+                "more than " + std::to_string(figure::kMaxGraspCurves) + " distinct ratios",
                 [](double, double) {});
         }
       }
     }
     if (chart_.shaded) {
-      const ShadedRegion& region = *chart_.shaded;
-      if (heading("Regions for " + curve_label(region.ratio))) {
+      const figure::ShadedRegion& region = *chart_.shaded;
+      if (heading("Regions for " + figure::curve_label(region.ratio))) {
         entry("B4: contact 4 can break", "below C (15)", [&](double cx, double cy) {
           set_colour(outcome_colour(Outcome::break4), 0.17);
           cairo_rectangle(cairo_, cx - 9, cy - 6, 18, 12);
@@ -703,11 +703,11 @@ class ChartPainter {
     }
     if (chart_.slide_count > 0 && heading("Outside the chart (" +
                                           std::to_string(chart_.slide_count) + ")")) {
-      for (const SlideEntry& slide : chart_.slides) {
+      for (const figure::SlideEntry& slide : chart_.slides) {
         entry(slide.name, slide.position, [&](double cx, double cy) {
           cairo_new_path(cairo_);
           trace_marker(Shape::cross, cx, cy, 4.0);
-          paint_marker_path(Outcome::slide, 4.0, MarkerDensity::few);
+          paint_marker_path(Outcome::slide, 4.0, figure::MarkerDensity::few);
         });
       }
       if (chart_.slide_count > chart_.slides.size()) {
@@ -726,7 +726,7 @@ class ChartPainter {
   }
 
   cairo_t* cairo_;
-  const Chart& chart_;
+  const figure::Chart& chart_;
   PageOptions page_;
   PageLayout layout_{};
   double side_{};
@@ -827,7 +827,7 @@ struct ContextDeleter {
 using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
 using Context = std::unique_ptr<cairo_t, ContextDeleter>;
 
-PageLayout draw_on(cairo_surface_t* surface, const Chart& chart, const PageOptions& page,
+PageLayout draw_on(cairo_surface_t* surface, const figure::Chart& chart, const PageOptions& page,
                    double scale, std::string& error) {
   const Context cairo(cairo_create(surface));
   cairo_scale(cairo.get(), scale, scale);
@@ -880,7 +880,7 @@ std::string_view image_format_name(ImageFormat format) {
   return "";
 }
 
-RenderResult render_chart(const Chart& chart, const PageOptions& page, ImageFormat format) {
+RenderResult render_chart(const figure::Chart& chart, const PageOptions& page, ImageFormat format) {
   assert(page.width >= kSmallestPage && page.width <= kLargestPage);
   assert(page.height >= kSmallestPage && page.height <= kLargestPage);
   assert(page.scale > 0 && page.scale <= 8);
@@ -938,7 +938,7 @@ void release_process_caches() {
   FcFini();
 }
 
-RenderedImage render_image(const Chart& chart, const PageOptions& page) {
+RenderedImage render_image(const figure::Chart& chart, const PageOptions& page) {
   RenderedImage image;
   image.width = device_pixels(page.width, page.scale);
   image.height = device_pixels(page.height, page.scale);

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "io/text_quote.h"
+#include "iglic/io/text_quote.h"
 #include "support/run_binary.h"
 
 namespace iglic::testing {

@@ -9,9 +9,9 @@
 #include <cmath>
 #include <vector>
 
-#include "core/angles.h"
-#include "core/liftability.h"
-#include "core/tolerance.h"
+#include "iglic/core/angles.h"
+#include "iglic/core/liftability.h"
+#include "iglic/core/tolerance.h"
 
 namespace iglic {
 namespace {
@@ -123,7 +123,7 @@ TEST(BoundaryTolerance, PsiOneWithinRoundingOfTheCurveIsOnIt) {
 // forces differ by a hundred times kEqualLiftoffTolerance.
 TEST(BoundaryTolerance, EqualLiftoffForcesWithinRoundingBreakBoth) {
   // psi1 = 3pi/4, psi2 = 0, ratio 0.5: n23 = n24 = -0.5, so c2 = -rho_g/0.5 against
-  // (1 + rho_g)/0.5, equal at rho_g = -0.5 (NOTES.md (8)).
+  // (1 + rho_g)/0.5, equal at rho_g = -0.5 (docs/model.md, Eq. (8)).
   for (const double tg_ratio : within_rounding_of(-0.5, 1.0)) {
     EXPECT_EQ(outcome_of(3 * kPi / 4, 0.0, 0.5, tg_ratio), Outcome::break34) << tg_ratio + 0.5;
   }

@@ -1,16 +1,16 @@
-#include "core/liftability.h"
+#include "iglic/core/liftability.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "core/angles.h"
+#include "iglic/core/angles.h"
 
 namespace iglic {
 namespace {
 
-// NOTES.md's worked examples are quoted to six decimals.
+// docs/model.md's worked examples are quoted to six decimals.
 constexpr double kPaperDigits = 1e-6;
 
 GraspConfiguration grasp(double psi1, double psi2, double ratio,
@@ -60,7 +60,7 @@ TEST(Classify, OutsideTheChartSlides) {
   EXPECT_EQ(classify(grasp(kPi, kPi / 2, -3.0)).outcome, Outcome::slide);  // on an edge
 }
 
-// NOTES.md, numerical traps: cos of the chart's edges is a rounding error, not a sign, so
+// docs/tolerance.md: cos of the chart's edges is a rounding error, not a sign, so
 // all four edges lie outside the chart.
 TEST(Classify, EveryChartEdgeIsOutside) {
   EXPECT_EQ(classify(grasp(kPi / 2, 0.0, 0.5)).outcome, Outcome::slide);
@@ -157,17 +157,17 @@ TEST(GraspConfigurationError, RefusesTgRatioOutsideTheSupport) {
   for (const double tg_ratio : {-1.0, 0.0, 0.5, -1.5}) {
     const auto error = grasp_configuration_error(grasp(kPi, 0.0, 0.5, tg_ratio));
     ASSERT_TRUE(error) << tg_ratio;
-    EXPECT_EQ(error->field, "tg_ratio");
+    EXPECT_EQ(error->field, GraspField::tg_ratio);
   }
   EXPECT_FALSE(grasp_configuration_error(grasp(kPi, 0.0, 0.5, -0.999)));
 }
 
 // NaN and infinities are refused, each naming its field.
 TEST(GraspConfigurationError, RefusesNonFiniteValues) {
-  EXPECT_EQ(grasp_configuration_error(grasp(NAN, 0.0, 0.5))->field, "psi1");
-  EXPECT_EQ(grasp_configuration_error(grasp(kPi, INFINITY, 0.5))->field, "psi2");
-  EXPECT_EQ(grasp_configuration_error(grasp(kPi, 0.0, -INFINITY))->field, "ratio");
-  EXPECT_EQ(grasp_configuration_error(grasp(kPi, 0.0, 0.5, NAN))->field, "tg_ratio");
+  EXPECT_EQ(grasp_configuration_error(grasp(NAN, 0.0, 0.5))->field, GraspField::psi1);
+  EXPECT_EQ(grasp_configuration_error(grasp(kPi, INFINITY, 0.5))->field, GraspField::psi2);
+  EXPECT_EQ(grasp_configuration_error(grasp(kPi, 0.0, -INFINITY))->field, GraspField::ratio);
+  EXPECT_EQ(grasp_configuration_error(grasp(kPi, 0.0, 0.5, NAN))->field, GraspField::tg_ratio);
 }
 
 // The printed names are the contract of every output format.
@@ -180,7 +180,7 @@ TEST(OutcomeName, MatchesTheDocumentedNames) {
   EXPECT_EQ(outcome_name(Outcome::break3or4), "break3or4");
 }
 
-// NOTES.md: r = 0 gives the diagonal psi1 = pi + psi2, and r > 0 puts C below it.
+// docs/model.md: r = 0 gives the diagonal psi1 = pi + psi2, and r > 0 puts C below it.
 TEST(CurvePsi1, ZeroRatioIsTheDiagonalAndPositiveRatiosLieBelow) {
   for (double psi2 = -1.5; psi2 <= 1.5; psi2 += 0.25) {
     EXPECT_NEAR(curve_psi1(psi2, 0.0), kPi + psi2, 1e-15);
@@ -189,7 +189,7 @@ TEST(CurvePsi1, ZeroRatioIsTheDiagonalAndPositiveRatiosLieBelow) {
   }
 }
 
-// NOTES.md: |r| < 1 runs corner to corner, r > 1 dips to psi1 = pi/2 at both edges,
+// docs/model.md: |r| < 1 runs corner to corner, r > 1 dips to psi1 = pi/2 at both edges,
 // r < -1 rises to 3pi/2 at both, r = +-1 ends at mid-edge.
 TEST(CurvePsi1AtEdge, MatchesTheLimitsOfTheCurve) {
   EXPECT_EQ(curve_psi1_at_edge(0.5, false), kHalfPi);

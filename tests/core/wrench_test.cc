@@ -1,4 +1,4 @@
-#include "core/wrench.h"
+#include "iglic/core/wrench.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "core/angles.h"
-#include "core/liftability.h"
+#include "iglic/core/angles.h"
+#include "iglic/core/liftability.h"
 
 namespace iglic {
 namespace {
@@ -125,7 +125,7 @@ TEST(DirectSolve, AgreesWithClosedFormsOnRandomGrasps) {
 }
 
 // The moment arm is (p - q) x d: for the support's upward normal it is x_p - x_q, so
-// t3 = x3 - x4 < 0 with contact 3 to the left of q (NOTES.md, set-up).
+// t3 = x3 - x4 < 0 with contact 3 to the left of q (docs/model.md, conventions).
 TEST(MomentArm, FollowsTheCrossProductConvention) {
   const PlanarPoint q{2.0, 5.0};
   EXPECT_DOUBLE_EQ(moment_arm({-1.0, 0.0}, kHalfPi, q), -3.0);

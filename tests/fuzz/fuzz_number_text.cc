@@ -11,7 +11,8 @@
 #include <string>
 #include <string_view>
 
-#include "io/number_text.h"
+#include "iglic/core/number_format.h"
+#include "iglic/io/number_text.h"
 
 namespace {
 
@@ -30,12 +31,12 @@ void check(std::string_view text, bool angle) {
   }
   require(std::isfinite(parsed.value));
   std::string printed;
-  iglic::io::append_number(printed, parsed.value);
+  iglic::append_number(printed, parsed.value);
   const iglic::io::ParsedNumber again = iglic::io::parse_number(printed);
   require(again.error == NumberTextError::none);
   require(std::memcmp(&again.value, &parsed.value, sizeof(double)) == 0);
   std::string rounded;
-  iglic::io::append_rounded_number(rounded, parsed.value, 7);
+  iglic::append_rounded_number(rounded, parsed.value, 7);
   require(!rounded.empty());
 }
 
@@ -51,7 +52,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::memcpy(&value, data, sizeof(double));
     if (std::isfinite(value)) {
       std::string printed;
-      iglic::io::append_number(printed, value);
+      iglic::append_number(printed, value);
       const iglic::io::ParsedNumber again = iglic::io::parse_number(printed);
       require(again.error == iglic::io::NumberTextError::none);
       require(std::memcmp(&again.value, &value, sizeof(double)) == 0);

@@ -22,10 +22,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/liftability.h"
-#include "io/grasp_reader.h"
-#include "io/result_writer.h"
-#include "io/streams.h"
+#include "iglic/core/liftability.h"
+#include "iglic/io/grasp_reader.h"
+#include "iglic/io/result_writer.h"
+#include "iglic/io/streams.h"
 
 namespace iglic::fuzzing {
 

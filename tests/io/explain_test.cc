@@ -1,4 +1,4 @@
-#include "io/explain.h"
+#include "iglic/io/explain.h"
 
 #include <gtest/gtest.h>
 

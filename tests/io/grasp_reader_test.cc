@@ -1,4 +1,4 @@
-#include "io/grasp_reader.h"
+#include "iglic/io/grasp_reader.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,6 @@
-#include "io/number_text.h"
+#include "iglic/io/number_text.h"
+
+#include "iglic/core/number_format.h"
 
 #include <gtest/gtest.h>
 

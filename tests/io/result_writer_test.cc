@@ -1,11 +1,11 @@
-#include "io/result_writer.h"
+#include "iglic/io/result_writer.h"
 
 #include <gtest/gtest.h>
 
 #include <numbers>
 #include <nlohmann/json.hpp>
 
-#include "core/liftability.h"
+#include "iglic/core/liftability.h"
 
 namespace iglic::io {
 namespace {

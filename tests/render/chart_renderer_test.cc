@@ -1,7 +1,7 @@
 // The Cairo renderer (render/chart_renderer.h): the chart drawn where the mechanics says,
 // and the same picture in PNG, SVG and PDF.
 
-#include "render/chart_renderer.h"
+#include "iglic/render/chart_renderer.h"
 
 #include <cairo.h>
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/angles.h"
+#include "iglic/core/angles.h"
 #include "support/run_binary.h"
 
 namespace iglic::render {
@@ -46,22 +46,22 @@ int darkest_near(const RenderedImage& image, double x, double y, int radius) {
 }
 
 // A chart of the family `ratios` with no curve labels, so nothing hides a curve.
-Chart unlabelled_family(const std::vector<double>& ratios) {
-  ChartOptions options;
+figure::Chart unlabelled_family(const std::vector<double>& ratios) {
+  figure::ChartOptions options;
   options.ratios = ratios;
-  Chart chart = ChartBuilder().finish(options);
-  for (ChartCurve& curve : chart.family) curve.labels.clear();
+  figure::Chart chart = figure::ChartBuilder().finish(options);
+  for (figure::ChartCurve& curve : chart.family) curve.labels.clear();
   return chart;
 }
 
-Chart paper_grasps_chart() {
-  ChartBuilder builder;
+figure::Chart paper_grasps_chart() {
+  figure::ChartBuilder builder;
   builder.add_grasp("P1 (16)", {kPi, -0.25 * kPi, -0.75, -0.5});
   builder.add_grasp("P2 (17)", {7 * kPi / 6, 0.25 * kPi, 0.7, -0.5});
   builder.add_grasp("level", {kPi, 0.0, 0.0, -0.5});
   builder.add_grasp("outside", {kPi / 3, 0.0, 0.5, -0.5});
   builder.add_grasp("both", {0.75 * kPi, 0.0, 0.5, std::nullopt});
-  ChartOptions options;
+  figure::ChartOptions options;
   options.title = "The paper's grasps";
   return std::move(builder).finish(options);
 }
@@ -103,9 +103,9 @@ TEST(RenderImage, DiagonalIsWherePsi1IsPiPlusPsi2) {
 
 // P1's marker sits at its chart position: the vermillion of break4 fills the pixel there.
 TEST(RenderImage, MarkerSitsAtItsChartPosition) {
-  ChartBuilder builder;
+  figure::ChartBuilder builder;
   builder.add_grasp("P1", {kPi, -0.25 * kPi, -0.75, -0.5});
-  ChartOptions options;
+  figure::ChartOptions options;
   options.ratios.clear();
   const RenderedImage image = render_image(std::move(builder).finish(options), {});
   const int x = static_cast<int>(std::floor(image.layout.x_of(-0.25 * kPi)));
@@ -118,7 +118,7 @@ TEST(RenderImage, MarkerSitsAtItsChartPosition) {
 
 // Nothing is drawn outside the plot frame but labels (text, the legend).
 TEST(RenderImage, NothingOutsideTheFrameButLabels) {
-  for (const Chart& chart : {ChartBuilder().finish({}), paper_grasps_chart()}) {
+  for (const figure::Chart& chart : {figure::ChartBuilder().finish({}), paper_grasps_chart()}) {
     const RenderedImage image = render_image(chart, {});
     const Box frame{image.layout.frame.x0 - 1.5, image.layout.frame.y0 - 1.5,
                     image.layout.frame.x1 + 1.5, image.layout.frame.y1 + 1.5};
@@ -142,7 +142,7 @@ TEST(RenderImage, NothingOutsideTheFrameButLabels) {
 
 // The same chart and options give the same bytes, PNG and PDF, within one process.
 TEST(RenderChart, SameChartSameBytes) {
-  const Chart chart = paper_grasps_chart();
+  const figure::Chart chart = paper_grasps_chart();
   for (const ImageFormat format : {ImageFormat::png, ImageFormat::pdf}) {
     const RenderResult first = render_chart(chart, {}, format);
     const RenderResult second = render_chart(chart, {}, format);
@@ -158,7 +158,7 @@ TEST(RenderChart, PngHasThePageSizeTimesScale) {
   page.width = 640;
   page.height = 480;
   page.scale = 1.5;
-  const RenderResult result = render_chart(ChartBuilder().finish({}), page, ImageFormat::png);
+  const RenderResult result = render_chart(figure::ChartBuilder().finish({}), page, ImageFormat::png);
   ASSERT_EQ(result.error, "");
   ASSERT_GT(result.bytes.size(), 24U);
   EXPECT_EQ(result.bytes.substr(1, 3), "PNG");
@@ -174,7 +174,7 @@ TEST(RenderChart, PngHasThePageSizeTimesScale) {
 
 // The PNG file holds exactly the pixels drawn: decoded, it equals the image in memory.
 TEST(RenderChart, PngHoldsExactlyThePixelsDrawn) {
-  const Chart chart = paper_grasps_chart();
+  const figure::Chart chart = paper_grasps_chart();
   const RenderResult png = render_chart(chart, {}, ImageFormat::png);
   ASSERT_EQ(png.error, "");
   struct Reader {
@@ -207,7 +207,7 @@ TEST(RenderChart, PngHoldsExactlyThePixelsDrawn) {
 // rendered by librsvg it matches the PNG within a small tolerance.
 TEST(RenderChart, SvgIsXmlAndMatchesThePng) {
   const std::string directory = testing::make_scratch_directory("SvgIsXmlAndMatchesThePng");
-  const Chart chart = paper_grasps_chart();
+  const figure::Chart chart = paper_grasps_chart();
   const RenderResult svg = render_chart(chart, {}, ImageFormat::svg);
   ASSERT_EQ(svg.error, "");
   const std::string svg_path = directory + "/chart.svg";

@@ -1,6 +1,5 @@
 #pragma once
-// Numbers as text, in and out, independent of the locale. Output is the shortest decimal
-// form that parses back to the same double (std::to_chars), so data round-trips exactly.
+// Numbers from text, independent of the locale (iglic/core/number_format.h writes them).
 // Input accepts plain decimal numbers, and for angles the forms users write by hand:
 // radians (-0.785), degrees (-45deg) and multiples of pi (-pi/4, 7pi/6, 7*pi/6, 0.5pi).
 
@@ -34,12 +33,5 @@ ParsedNumber parse_angle(std::string_view text);
 /// A one-line explanation of why `text` was refused, quoting it:
 /// `"abc" is not an angle (write radians as -0.785, degrees as -45deg, or pi as -pi/4)`.
 std::string describe_number_error(std::string_view text, NumberTextError error, bool angle);
-
-/// Appends the shortest round-trip decimal form of a finite `value`.
-void append_number(std::string& out, double value);
-
-/// Appends `value` with at most `significant_digits` significant digits, for text meant
-/// to be read by people.
-void append_rounded_number(std::string& out, double value, int significant_digits);
 
 }  // namespace iglic::io

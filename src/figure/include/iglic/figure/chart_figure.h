@@ -1,14 +1,11 @@
 #pragma once
-// The Initial Grasp Liftability Chart of J. C. Trinkle and R. P. Paul (IEEE Trans. Robotics
-// and Automation, 1989) as plain data, for a drawing layer to draw (equation numbers are
-// those of shared/paper/NOTES.md).
-//
-// The chart is the square psi2 in [-pi/2, pi/2] (region S', horizontal) by psi1 in
-// [pi/2, 3pi/2] (region S, vertical). A grasp is the point P = (psi2, psi1). For a moment-
-// arm ratio r = t2/t3 the curve C: psi1 = pi + atan((sin psi2 - r) / cos psi2) (15) bounds
-// region B4 (contact 4 can break, n24 < 0) from above; region B3 (contact 3 can break,
-// n23 = -r < 0 (12)-(13)) is the whole chart when r > 0 and empty otherwise. Everything here
-// is in chart coordinates (radians); nothing knows about pixels, fonts or files.
+// What the Initial Grasp Liftability Chart of J. C. Trinkle and R. P. Paul (IEEE Trans.
+// Robotics and Automation, 1989) shows, as plain data for a drawing layer to draw: the
+// curves C (15) of core/chart_geometry.h with their labels and where those may sit, the
+// ticks and axis titles, the grasps' markers and their own curves, region B4 shaded, the
+// grasps outside the chart, and the counts for the legend. This layer decides what is on
+// the figure (how many markers carry names, when grasps' curves are left off); the render
+// layer decides only how it looks. Nothing here knows about pixels, fonts or files.
 
 #include <array>
 #include <cstddef>
@@ -16,22 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "core/angles.h"
-#include "core/liftability.h"
+#include "iglic/core/chart_geometry.h"
+#include "iglic/core/liftability.h"
+#include "iglic/core/outcome.h"
 
-namespace iglic {
-
-/// A point of the chart: finger 2's angle across, finger 1's angle up, radians.
-struct ChartPoint {
-  double psi2{};  ///< Horizontal, in [-pi/2, pi/2].
-  double psi1{};  ///< Vertical, in [pi/2, 3pi/2].
-};
-
-/// The chart's edges, radians.
-inline constexpr double kChartPsi2Min = -kHalfPi;
-inline constexpr double kChartPsi2Max = kHalfPi;
-inline constexpr double kChartPsi1Min = kHalfPi;
-inline constexpr double kChartPsi1Max = kPi + kHalfPi;
+namespace iglic::figure {
 
 /// The curve family drawn when nothing else is asked for (the paper's Fig. 4 and more).
 inline constexpr std::array<double, 9> kDefaultRatios{-2, -1, -0.6, -0.3, 0, 0.3, 0.6, 1, 2};
@@ -45,13 +31,6 @@ inline constexpr std::size_t kMaxSmallMarkers = 2000;
 inline constexpr std::size_t kMaxGraspCurves = 6;
 /// Grasps outside the chart named in the chart's note; the rest are counted.
 inline constexpr std::size_t kMaxListedSlides = 8;
-
-/// The curve C (15) for ratio r, sampled adaptively so that straight segments between the
-/// points stay within `tolerance` radians of the curve, and no segment is longer than
-/// `longest_step` radians. The first and last points lie on the left and right edges at the
-/// exact limits of curve_psi1_at_edge; the points run left to right.
-std::vector<ChartPoint> sample_curve(double ratio, double tolerance = 1e-4,
-                                     double longest_step = 0.02);
 
 /// A curve C of the chart with what it takes to label it.
 struct ChartCurve {
@@ -124,7 +103,7 @@ struct Chart {
   bool labelled_markers{};
   std::vector<SlideEntry> slides{};  ///< The first kMaxListedSlides, in input order.
   std::size_t slide_count{};
-  std::array<std::size_t, 6> outcome_counts{};  ///< Indexed by static_cast<int>(Outcome).
+  PerOutcome<std::size_t> outcome_counts{};  ///< Indexed by outcome_index.
   std::size_t grasp_count{};
 };
 
@@ -173,4 +152,4 @@ std::string curve_label(double ratio);
 /// Precondition: `radians` is a multiple of pi/4 within rounding.
 std::string tick_label(double radians, bool degrees);
 
-}  // namespace iglic
+}  // namespace iglic::figure

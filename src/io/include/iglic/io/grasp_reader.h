@@ -10,8 +10,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/liftability.h"
-#include "io/streams.h"
+#include "iglic/core/liftability.h"
+#include "iglic/io/streams.h"
 
 namespace iglic::io {
 

@@ -10,9 +10,9 @@
 #include <optional>
 #include <string_view>
 
-#include "core/liftability.h"
-#include "io/grasp_reader.h"
-#include "io/streams.h"
+#include "iglic/core/liftability.h"
+#include "iglic/io/grasp_reader.h"
+#include "iglic/io/streams.h"
 
 namespace iglic::io {
 

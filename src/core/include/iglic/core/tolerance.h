@@ -5,7 +5,7 @@
 // double precision, a quantity that is exactly zero in the mathematics comes out as a few
 // units of rounding of its largest term: cos(3pi/2) is -1.8e-16, sin(pi) is 1.2e-16, so a
 // rectangle squeezed at equal heights (n24 exactly 0) would read as "breaks contact 4 at
-// c2* = 4e15" (NOTES.md, "Numerical traps"). iglic therefore treats a quantity as zero when
+// c2* = 4e15" (docs/tolerance.md). iglic therefore treats a quantity as zero when
 // its magnitude is at most kBoundaryTolerance times the magnitude of the terms it is made
 // of. The value leaves about four decimal digits of headroom above the rounding that angles
 // computed from object geometry carry (a few 1e-16 relative), and is far below any position

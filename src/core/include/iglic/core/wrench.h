@@ -1,7 +1,7 @@
 #pragma once
 // The general equilibrium path of the liftability model: the wrench matrix W of
 // equation (1), W c = -w, built from any set of frictionless planar contacts, and its null
-// space computed numerically (Trinkle and Paul 1989; shared/paper/NOTES.md).
+// space computed numerically (Trinkle and Paul 1989; docs/model.md).
 //
 // Column i of W is the unit wrench of contact i about the summing point q: the inward
 // normal (cos psi_i, sin psi_i) and its moment arm t_i = (p_i - q) x n_i. For the two-finger
@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "core/liftability.h"
+#include "iglic/core/liftability.h"
 
 namespace iglic {
 
@@ -30,7 +30,7 @@ struct PlanarPoint {
 };
 
 /// Moment arm of a unit force along the direction `normal_angle` applied at `point`,
-/// taken about `summing_point`: (p - q) x d (NOTES.md, set-up).
+/// taken about `summing_point`: (p - q) x d (docs/model.md, conventions).
 double moment_arm(PlanarPoint point, double normal_angle, PlanarPoint summing_point);
 
 /// The wrench matrix of Eq. (1): one column (n_x, n_y, t) per contact.

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/chart.h"
+#include "iglic/figure/chart_figure.h"
 
 namespace iglic::render {
 
@@ -66,7 +66,7 @@ struct RenderResult {
 
 /// Draws `chart` on a fresh surface and encodes it. Precondition: width and height within
 /// [kSmallestPage, kLargestPage], scale in (0, 8].
-RenderResult render_chart(const Chart& chart, const PageOptions& page, ImageFormat format);
+RenderResult render_chart(const figure::Chart& chart, const PageOptions& page, ImageFormat format);
 
 /// The chart drawn into memory at `page.scale` device pixels per unit, for inspection:
 /// pixel (x, y) is 0xRRGGBB at rgb[y * width + x].
@@ -76,7 +76,7 @@ struct RenderedImage {
   std::vector<std::uint32_t> rgb{};
   PageLayout layout{};
 };
-RenderedImage render_image(const Chart& chart, const PageOptions& page);
+RenderedImage render_image(const figure::Chart& chart, const PageOptions& page);
 
 /// Releases the font caches that Cairo keeps for the whole process, so that a leak checker
 /// sees a clean exit. Call once no more drawing will be done; drawing after it works but

@@ -1,5 +1,5 @@
 #pragma once
-// Angle conventions of the IGLIC (NOTES.md, "Set-up and sign conventions"): psi_i is the
+// Angle conventions of the IGLIC (docs/model.md, "Conventions"): psi_i is the
 // direction of contact i's inward unit normal, counter-clockwise from +x, meaningful modulo
 // 2 pi. The chart shows finger 1 (region S) as psi1 in [0, 2pi) and finger 2 (region S')
 // as psi2 in (-pi, pi], so both regions are intervals without a wrap-around.

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "core/liftability.h"
-#include "io/grasp_reader.h"
+#include "iglic/core/liftability.h"
+#include "iglic/io/grasp_reader.h"
 
 namespace iglic::io {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The two-finger liftability model of J. C. Trinkle and R. P. Paul, "The Initial Grasp
 // Liftability Chart", IEEE Trans. Robotics and Automation, 1989, with the corrected
-// equations of shared/paper/NOTES.md (equation numbers below are the note's).
+// equations of docs/model.md (equation numbers below are the paper's, as there).
 //
 // A frictionless rigid planar object rests on a horizontal support at contact 3 (left) and
 // contact 4 (right); finger 1 pushes along n1 = (cos psi1, sin psi1), finger 2 along
@@ -19,26 +19,9 @@
 #include <optional>
 #include <string_view>
 
+#include "iglic/core/outcome.h"
+
 namespace iglic {
-
-/// What squeezing does to the object: the answer the chart gives.
-enum class Outcome {
-  slide,      ///< P outside the chart: no squeeze balances the fingers along the support.
-  jam,        ///< n23 >= 0 and n24 >= 0: squeezing presses the object onto the support.
-  break3,     ///< Contact 3 (left) breaks; the object rolls clockwise about contact 4.
-  break4,     ///< Contact 4 (right) breaks; the object rolls counter-clockwise about 3.
-  break34,    ///< Both break at once: in B3 and B4 with equal liftoff forces.
-  break3or4,  ///< In B3 and B4, but tg_ratio is unknown, so which breaks first is too.
-};
-
-/// The outcome's name as iglic prints it everywhere (`slide`, `jam`, `break3`, ...).
-std::string_view outcome_name(Outcome outcome);
-
-/// True for the outcomes in which a support contact breaks (the object lifts).
-constexpr bool lifts(Outcome outcome) {
-  return outcome == Outcome::break3 || outcome == Outcome::break4 ||
-         outcome == Outcome::break34 || outcome == Outcome::break3or4;
-}
 
 /// A two-finger initial grasp in the paper's grasp-configuration space.
 struct GraspConfiguration {
@@ -74,10 +57,19 @@ struct LiftabilityResult {
   std::optional<double> c1_star{};
 };
 
-/// Why a grasp configuration is outside the model: the offending field's name
-/// (`psi1`, `psi2`, `ratio`, `tg_ratio`) and the requirement it breaks.
+/// The fields of a GraspConfiguration, for saying which one the model refuses.
+enum class GraspField { psi1, psi2, ratio, tg_ratio };
+
+/// The field's name as the inputs spell it: `psi1`, `psi2`, `ratio`, `tg_ratio`.
+std::string_view grasp_field_name(GraspField field);
+
+/// The value of `field` in `grasp`. Precondition: tg_ratio is known if asked for.
+double grasp_field_value(const GraspConfiguration& grasp, GraspField field);
+
+/// Why a grasp configuration is outside the model: the offending field and the
+/// requirement it breaks.
 struct GraspConfigurationError {
-  std::string_view field{};
+  GraspField field{GraspField::psi1};
   std::string_view requirement{};
 };
 
@@ -100,6 +92,10 @@ double curve_psi1(double psi2, double ratio);
 /// or pi where the numerator of (15) tends to zero too (r = 1 at the right, r = -1 at the
 /// left).
 double curve_psi1_at_edge(double ratio, bool at_right_edge);
+
+/// True where contact 3 can break wherever P lies inside the chart, region B3 (12)-(13):
+/// n23 = -t2/t3 < 0, that is t2/t3 > 0, decided with the boundary tolerance.
+bool contact_3_can_break(double ratio);
 
 /// True where (psi1, psi2) is inside the chart: psi1 in region S (10) and psi2 in region
 /// S' (11), decided with the boundary tolerance. Any real angles.

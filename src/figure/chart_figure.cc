@@ -1,13 +1,14 @@
-#include "core/chart.h"
+#include "iglic/figure/chart_figure.h"
 
 #include <algorithm>
 #include <cassert>
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <utility>
 
-namespace iglic {
+#include "iglic/core/number_format.h"
+
+namespace iglic::figure {
 namespace {
 
 constexpr std::string_view kMinus = "\u2212";  // U+2212 MINUS SIGN
@@ -25,40 +26,17 @@ std::string with_minus_signs(std::string_view text) {
   return out;
 }
 
-// The shortest decimal that reads back as `value`, or `significant` digits if given.
+// The shortest decimal that reads back as `value`, or `significant` digits if given, with
+// a real minus sign; 0 (also -0) as "0".
 std::string number_text(double value, int significant = 0) {
-  char buffer[64];
-  const auto result = significant > 0
-                          ? std::to_chars(buffer, buffer + sizeof buffer, value,
-                                          std::chars_format::general, significant)
-                          : std::to_chars(buffer, buffer + sizeof buffer, value);
-  assert(result.ec == std::errc());
-  if (value == 0.0) return "0";  // also for -0
-  return with_minus_signs(std::string_view(buffer, static_cast<std::size_t>(result.ptr - buffer)));
-}
-
-// Where curve C (15) is at psi2, with the exact limits on the edges.
-double curve_at(double psi2, double ratio) {
-  if (psi2 <= kChartPsi2Min) return curve_psi1_at_edge(ratio, false);
-  if (psi2 >= kChartPsi2Max) return curve_psi1_at_edge(ratio, true);
-  return curve_psi1(psi2, ratio);
-}
-
-// Appends the points after `a` up to and including `b`, halving the interval until the
-// chord's midpoint is within `tolerance` of the curve and the step is short enough.
-void refine(ChartPoint a, ChartPoint b, double ratio, double tolerance, double longest_step,
-            int depth, std::vector<ChartPoint>& out) {
-  const double middle = 0.5 * (a.psi2 + b.psi2);
-  const ChartPoint m{middle, curve_at(middle, ratio)};
-  const double chord_error = std::abs(m.psi1 - 0.5 * (a.psi1 + b.psi1));
-  const double step = std::hypot(b.psi2 - a.psi2, b.psi1 - a.psi1);
-  // 48 halvings of the 1/64 grid reach below 1e-16 radians: far past any resolution.
-  if (depth < 48 && (chord_error > tolerance || step > longest_step)) {
-    refine(a, m, ratio, tolerance, longest_step, depth + 1, out);
-    refine(m, b, ratio, tolerance, longest_step, depth + 1, out);
-    return;
+  if (value == 0.0) return "0";
+  std::string digits;
+  if (significant > 0) {
+    append_rounded_number(digits, value, significant);
+  } else {
+    append_number(digits, value);
   }
-  out.push_back(b);
+  return with_minus_signs(digits);
 }
 
 // Label anchors for curve r, best first. The family fans out from the middle of the chart,
@@ -89,22 +67,6 @@ std::string angle_text(double radians, bool degrees) {
 
 }  // namespace
 
-std::vector<ChartPoint> sample_curve(double ratio, double tolerance, double longest_step) {
-  assert(tolerance > 0.0 && longest_step > 0.0);
-  constexpr int kGrid = 64;  // a first grid fine enough that no feature of C falls between
-  std::vector<ChartPoint> points;
-  ChartPoint previous{kChartPsi2Min, curve_psi1_at_edge(ratio, false)};
-  points.push_back(previous);
-  for (int i = 1; i <= kGrid; ++i) {
-    const double psi2 =
-        i == kGrid ? kChartPsi2Max : kChartPsi2Min + (kChartPsi2Max - kChartPsi2Min) * i / kGrid;
-    const ChartPoint next{psi2, curve_at(psi2, ratio)};
-    refine(previous, next, ratio, tolerance, longest_step, 0, points);
-    previous = next;
-  }
-  return points;
-}
-
 std::string curve_label(double ratio) {
   return "r = " + number_text(ratio);
 }
@@ -132,13 +94,8 @@ std::string tick_label(double radians, bool degrees) {
 namespace {
 
 ShadedRegion b4_region(double ratio) {
-  ShadedRegion region{ratio, sample_curve(ratio), false};
-  // B4 is below C (15); C is a function of psi2, so the region closes along the bottom.
-  region.polygon.push_back({kChartPsi2Max, kChartPsi1Min});
-  region.polygon.push_back({kChartPsi2Min, kChartPsi1Min});
-  // B3 does not depend on the angles (12)-(13): ask the core at any point of the chart.
-  region.b3_holds = classify({kPi, 0.0, ratio, std::nullopt}).in_b3;
-  return region;
+  // B3 does not depend on the angles (12)-(13).
+  return ShadedRegion{ratio, b4_polygon(ratio), contact_3_can_break(ratio)};
 }
 
 }  // namespace
@@ -146,7 +103,7 @@ ShadedRegion b4_region(double ratio) {
 void ChartBuilder::add_grasp(const std::string& name, const GraspConfiguration& grasp) {
   ++chart_.grasp_count;
   const LiftabilityResult result = classify(grasp);
-  ++chart_.outcome_counts[static_cast<std::size_t>(result.outcome)];
+  ++chart_.outcome_counts[outcome_index(result.outcome)];
   const std::string shown_name =
       name.empty() ? "grasp " + std::to_string(chart_.grasp_count) : name;
   if (result.outcome == Outcome::slide) {
@@ -219,4 +176,4 @@ Chart ChartBuilder::finish(const ChartOptions& options) && {
   return std::move(chart_);
 }
 
-}  // namespace iglic
+}  // namespace iglic::figure
