@@ -93,8 +93,11 @@ add_executable(iglic
   cli/main.cc
   cli/angle_arguments.cc
   cli/chart_command.cc
+  cli/chart_options.cc
   cli/classify_command.cc
+  cli/image_output.cc
   cli/messages.cc
+  cli/output_target.cc
   cli/plot_command.cc
 )
 target_include_directories(iglic PRIVATE cli)

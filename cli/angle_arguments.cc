@@ -5,7 +5,7 @@
 namespace iglic::cli {
 
 std::vector<std::string> join_negative_values(int argc, const char* const* argv,
-                                              std::initializer_list<std::string_view> options) {
+                                              std::span<const std::string_view> options) {
   std::vector<std::string> arguments;
   for (int i = 0; i < argc; ++i) {
     const std::string_view argument = argv[i];

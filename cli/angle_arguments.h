@@ -3,7 +3,7 @@
 // followed by the short option -p; iglic joins such pairs into "--psi2=-pi/4" first, for the
 // options whose values may start with a minus sign.
 
-#include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,6 +13,6 @@ namespace iglic::cli {
 /// argv with each `OPTION VALUE` pair, where OPTION is one of `options` and VALUE starts
 /// with '-', joined into `OPTION=VALUE`. argv[0] is kept as it is.
 std::vector<std::string> join_negative_values(int argc, const char* const* argv,
-                                              std::initializer_list<std::string_view> options);
+                                              std::span<const std::string_view> options);
 
 }  // namespace iglic::cli

@@ -1,22 +1,33 @@
 #include "classify_command.h"
 
-#include <unistd.h>
-
-#include <cstring>
 #include <memory>
+#include <optional>
+#include <string>
 #include <utility>
 
-#include "iglic/core/liftability.h"
 #include "exit_status.h"
-#include "iglic/io/atomic_file.h"
+#include "iglic/core/liftability.h"
 #include "iglic/io/grasp_reader.h"
 #include "iglic/io/number_text.h"
 #include "iglic/io/result_writer.h"
 #include "iglic/io/streams.h"
 #include "messages.h"
+#include "output_target.h"
 
 namespace iglic::cli {
 namespace {
+
+struct ClassifyOptions {
+  std::optional<std::string> psi1{};      ///< Angle text, as given.
+  std::optional<std::string> psi2{};
+  std::optional<std::string> ratio{};
+  std::optional<std::string> tg_ratio{};
+  std::optional<std::string> input{};     ///< A path, or "-" for standard input.
+  std::optional<std::string> input_format{};
+  std::optional<std::string> format{};
+  std::optional<std::string> output{};    ///< A path; standard output when absent or "-".
+  bool keep_going{false};
+};
 
 // Classifies each record as it arrives and writes its row before the next is read.
 class ClassifyingVisitor : public io::GraspVisitor {
@@ -47,41 +58,6 @@ class ClassifyingVisitor : public io::GraspVisitor {
   io::OutputSink& sink_;
   bool keep_going_;
   bool had_bad_record_{false};
-};
-
-// Where results go: standard output, or a file replaced only when the run completes.
-class Destination {
- public:
-  explicit Destination(const std::optional<std::string>& path) {
-    if (path && *path != "-") {
-      file_ = std::make_unique<io::AtomicFile>(*path);
-      name_ = *path;
-    }
-  }
-  bool open_failed() const { return file_ && !file_->ok(); }
-  const std::string& open_error() const { return file_->error(); }
-  int fd() const { return file_ ? file_->fd() : STDOUT_FILENO; }
-  const std::string& name() const { return name_; }
-
-  // Finishes after all was written; returns the exit status to end with.
-  int finish(io::OutputSink& sink, bool complete, int status) {
-    sink.flush();
-    if (sink.failed()) {
-      // A closed pipe means the reader has all it wanted (`| head`): stop quietly.
-      if (sink.pipe_closed() && !file_) return status;
-      print_error("cannot write " + name_ + ": " + std::strerror(sink.write_errno()));
-      return kFileError;
-    }
-    if (file_ && complete && !file_->commit()) {
-      print_error(file_->error());
-      return kFileError;
-    }
-    return status;
-  }
-
- private:
-  std::unique_ptr<io::AtomicFile> file_;
-  std::string name_{"standard output"};
 };
 
 std::optional<double> parse_flag(const std::optional<std::string>& text, std::string_view flag,
@@ -133,17 +109,14 @@ int classify_one(const ClassifyOptions& options) {
     return kBadInputData;
   }
 
-  Destination destination(options.output);
-  if (destination.open_failed()) {
-    print_error(destination.open_error());
-    return kFileError;
-  }
-  io::OutputSink sink(destination.fd());
+  OutputTarget target(options.output);
+  if (target.open_failed()) return kFileError;
+  io::OutputSink sink(target.fd());
   const auto writer = io::make_result_writer(format, sink, false);
   writer->begin();
   writer->write(input, classify(input.grasp));
   writer->end();
-  return destination.finish(sink, true, kSuccess);
+  return target.finish(sink, true, kSuccess);
 }
 
 int classify_stream(const ClassifyOptions& options) {
@@ -167,13 +140,10 @@ int classify_stream(const ClassifyOptions& options) {
     print_error(input.error());
     return kFileError;
   }
-  Destination destination(options.output);
-  if (destination.open_failed()) {
-    print_error(destination.open_error());
-    return kFileError;
-  }
+  OutputTarget target(options.output);
+  if (target.open_failed()) return kFileError;
 
-  io::OutputSink sink(destination.fd());
+  io::OutputSink sink(target.fd());
   // Flush before waiting for input, so a pipeline sees each row as soon as it is done.
   io::LineReader reader(input.fd(), [&sink] { sink.flush(); });
   const auto writer = io::make_result_writer(format, sink, options.keep_going);
@@ -201,43 +171,48 @@ int classify_stream(const ClassifyOptions& options) {
       complete = false;
       break;
   }
-  return destination.finish(sink, complete, status);
+  return target.finish(sink, complete, status);
+}
+
+int run_classify(const ClassifyOptions& options) {
+  return options.input ? classify_stream(options) : classify_one(options);
 }
 
 }  // namespace
 
-CLI::App& add_classify_command(CLI::App& app, ClassifyOptions& options) {
+Subcommand add_classify_command(CLI::App& app) {
+  const auto options = std::make_shared<ClassifyOptions>();
   CLI::App& command = *app.add_subcommand(
       "classify", "Say what squeezing does to a grasp: slide, jam, break3, break4, break34 or "
                   "break3or4");
-  command.add_option("--psi1", options.psi1,
+  command.add_option("--psi1", options->psi1,
                      "Finger 1's inward normal angle (region S): radians, 180deg, pi, 7pi/6")
       ->type_name("ANGLE");
-  command.add_option("--psi2", options.psi2,
+  command.add_option("--psi2", options->psi2,
                      "Finger 2's inward normal angle (region S'): radians, -45deg, -pi/4")
       ->type_name("ANGLE");
-  command.add_option("--ratio", options.ratio, "Moment-arm ratio t2/t3")->type_name("R");
-  command.add_option("--tg-ratio", options.tg_ratio,
+  command.add_option("--ratio", options->ratio, "Moment-arm ratio t2/t3")->type_name("R");
+  command.add_option("--tg-ratio", options->tg_ratio,
                      "t_g/t3, the weight's moment arm over contact 3's, in (-1, 0); needed for "
                      "c2*, c1* and to decide break3 against break4")
       ->type_name("G");
-  command.add_option("-i,--input", options.input,
+  command.add_option("-i,--input", options->input,
                      "Classify every grasp in FILE (CSV, JSON Lines or {\"grasps\": [...]} JSON; "
                      "- for standard input)")
       ->type_name("FILE");
-  command.add_option("--input-format", options.input_format,
+  command.add_option("--input-format", options->input_format,
                      "Input format when the extension does not tell")
       ->check(CLI::IsMember({"csv", "jsonl", "json"}))
       ->type_name("csv|jsonl|json");
-  command.add_option("-f,--format", options.format,
+  command.add_option("-f,--format", options->format,
                      "Output format (default: text for one grasp, the input's format for --input)")
       ->check(CLI::IsMember({"text", "csv", "jsonl", "json"}))
       ->type_name("text|csv|jsonl|json");
-  command.add_option("-o,--output", options.output,
+  command.add_option("-o,--output", options->output,
                      "Write to FILE, replacing it only when the run completes (default: "
                      "standard output)")
       ->type_name("FILE");
-  command.add_flag("--keep-going", options.keep_going,
+  command.add_flag("--keep-going", options->keep_going,
                    "With --input: give a bad record an output row with outcome 'error' and go "
                    "on (the exit status is still 2)");
   command.footer(
@@ -248,11 +223,8 @@ CLI::App& add_classify_command(CLI::App& app, ClassifyOptions& options) {
       "  generate-grasps | iglic classify --input - --input-format csv | head\n"
       "\n"
       + std::string(kExitStatusHelp));
-  return command;
-}
-
-int run_classify(const ClassifyOptions& options) {
-  return options.input ? classify_stream(options) : classify_one(options);
+  return {&command, [options] { return run_classify(*options); },
+          {"--psi1", "--psi2", "--ratio", "--tg-ratio"}};
 }
 
 }  // namespace iglic::cli

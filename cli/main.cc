@@ -3,6 +3,9 @@
 #include <csignal>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -12,6 +15,7 @@
 #include "exit_status.h"
 #include "iglic/io/atomic_file.h"
 #include "plot_command.h"
+#include "subcommand.h"
 
 int main(int argc, char** argv) {
   // A closed output pipe is reported by write(2) as EPIPE and handled where we write.
@@ -35,15 +39,21 @@ int main(int argc, char** argv) {
         "\n"
         + std::string(iglic::cli::kExitStatusHelp));
 
-    iglic::cli::ClassifyOptions classify_options;
-    CLI::App& classify = iglic::cli::add_classify_command(app, classify_options);
-    iglic::cli::PlotOptions plot_options;
-    CLI::App& plot = iglic::cli::add_plot_command(app, plot_options);
-    iglic::cli::ChartCommandOptions chart_options;
-    CLI::App& chart = iglic::cli::add_chart_command(app, chart_options);
+    // The subcommands, in the order --help lists them: adding one is one line here.
+    const std::vector<iglic::cli::Subcommand> subcommands{
+        iglic::cli::add_classify_command(app),
+        iglic::cli::add_plot_command(app),
+        iglic::cli::add_chart_command(app),
+    };
 
-    std::vector<std::string> arguments = iglic::cli::join_negative_values(
-        argc, argv, {"--psi1", "--psi2", "--ratio", "--tg-ratio", "--ratios"});
+    std::vector<std::string_view> negative_value_options;
+    for (const iglic::cli::Subcommand& subcommand : subcommands) {
+      negative_value_options.insert(negative_value_options.end(),
+                                    subcommand.negative_value_options.begin(),
+                                    subcommand.negative_value_options.end());
+    }
+    std::vector<std::string> arguments =
+        iglic::cli::join_negative_values(argc, argv, negative_value_options);
     // CLI11 takes the arguments in reverse order, without the program name.
     std::vector<std::string> reversed(arguments.rbegin(), arguments.rend() - 1);
     try {
@@ -52,9 +62,9 @@ int main(int argc, char** argv) {
       const int code = app.exit(error);
       return code == 0 ? iglic::cli::kSuccess : iglic::cli::kUsageError;
     }
-    if (classify.parsed()) return iglic::cli::run_classify(classify_options);
-    if (plot.parsed()) return iglic::cli::run_plot(plot_options);
-    if (chart.parsed()) return iglic::cli::run_chart(chart_options);
+    for (const iglic::cli::Subcommand& subcommand : subcommands) {
+      if (subcommand.command->parsed()) return subcommand.run();
+    }
     return iglic::cli::kUsageError;
   } catch (const std::bad_alloc&) {
     std::cerr << "iglic: out of memory\n";

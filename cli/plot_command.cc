@@ -1,16 +1,28 @@
 #include "plot_command.h"
 
 #include <memory>
+#include <optional>
+#include <string>
 
-#include "iglic/figure/chart_figure.h"
+#include "chart_options.h"
 #include "exit_status.h"
-#include "iglic/io/atomic_file.h"
+#include "iglic/figure/chart_figure.h"
 #include "iglic/io/grasp_reader.h"
 #include "iglic/io/streams.h"
+#include "image_output.h"
 #include "messages.h"
+#include "output_target.h"
 
 namespace iglic::cli {
 namespace {
+
+struct PlotOptions {
+  std::string input{};  ///< A path, or "-" for standard input.
+  std::optional<std::string> input_format{};
+  ImageOutputOptions image{};
+  ChartContentOptions content{};
+  bool keep_going{false};
+};
 
 // Adds each grasp to the chart as it is read; bad records follow classify's policy.
 class ChartingVisitor : public io::GraspVisitor {
@@ -52,44 +64,9 @@ std::string stem_of(const std::string& path) {
   return base.empty() ? "chart" : base;
 }
 
-}  // namespace
-
-CLI::App& add_plot_command(CLI::App& app, PlotOptions& options) {
-  CLI::App& command = *app.add_subcommand(
-      "plot", "Classify every grasp of a file and draw it on the chart, each with its curve C");
-  command.add_option("GRASPS", options.input,
-                     "CSV, JSON Lines or {\"grasps\": [...]} JSON file of grasps (- for "
-                     "standard input with --input-format); a JSON document may also carry "
-                     "\"title\", \"ratios\" and \"units\"")
-      ->required();
-  command.add_option("--input-format", options.input_format,
-                     "Input format when the extension does not tell")
-      ->check(CLI::IsMember({"csv", "jsonl", "json"}))
-      ->type_name("csv|jsonl|json");
-  add_chart_output_options(command, options.output);
-  command.add_flag("--shade", options.output.shade,
-                   "When every grasp on the chart has the same ratio: shade region B4 below its "
-                   "curve C and say whether B3 holds");
-  command.add_flag("--keep-going", options.keep_going,
-                   "Draw the chart of the good records even if some are bad (the exit status "
-                   "is still 2)");
-  command.footer(
-      "Examples:\n"
-      "  iglic plot samples/fig7.json -o fig7.png\n"
-      "  iglic plot samples/paper-grasps.csv -o grasps.svg --degrees\n"
-      "  generate-grasps | iglic plot - --input-format csv -o chart.pdf\n"
-      "\n"
-      "Markers: jam square, break3 left-pointing triangle (contact 3, the left one, breaks),\n"
-      "break4 right-pointing triangle, break34 diamond, break3or4 circle; grasps outside the\n"
-      "chart (slide) are listed beside it. Over 30 grasps the names are left off, over 6\n"
-      "distinct ratios the grasps' own curves. Without -o the chart goes to GRASPS's name\n"
-      "with .png (or the --format's extension) in the working directory.\n"
-      + std::string(kExitStatusHelp));
-  return command;
-}
-
 int run_plot(const PlotOptions& options) {
-  const ChartOutputOptions& output = options.output;
+  const ImageOutputOptions& image = options.image;
+  const ChartContentOptions& content = options.content;
   const std::string& path = options.input;
   const bool from_stdin = path == "-";
   std::string why;
@@ -99,16 +76,16 @@ int run_plot(const PlotOptions& options) {
     print_error(why);
     return kUsageError;
   }
-  if (from_stdin && !output.output) {
+  if (from_stdin && !image.output) {
     print_error("plotting standard input needs -o FILE (or -o - for standard output)");
     return kUsageError;
   }
   std::optional<std::vector<double>> ratios;
-  if (output.ratios) {
-    ratios = parse_ratio_list(*output.ratios, "--ratios");
+  if (content.ratios) {
+    ratios = parse_ratio_list(*content.ratios, "--ratios");
     if (!ratios) return kBadInputData;
   }
-  const std::optional<ChartDestination> destination = chart_destination(output, stem_of(path));
+  const std::optional<ImageDestination> destination = image_destination(image, stem_of(path));
   if (!destination) return kUsageError;
 
   const io::InputFile input(path);
@@ -116,14 +93,8 @@ int run_plot(const PlotOptions& options) {
     print_error(input.error());
     return kFileError;
   }
-  std::unique_ptr<io::AtomicFile> file;
-  if (destination->path != "-") {
-    file = std::make_unique<io::AtomicFile>(destination->path);
-    if (!file->ok()) {
-      print_error(file->error());
-      return kFileError;
-    }
-  }
+  OutputTarget target(destination->path);
+  if (target.open_failed()) return kFileError;
 
   figure::ChartBuilder builder;
   ChartingVisitor visitor(builder, options.keep_going);
@@ -153,8 +124,8 @@ int run_plot(const PlotOptions& options) {
   } else if (settings.ratios) {
     chart_options.ratios = *settings.ratios;
   }
-  chart_options.degrees = output.degrees || settings.degrees.value_or(false);
-  if (output.shade) {
+  chart_options.degrees = content.degrees || settings.degrees.value_or(false);
+  if (content.shade) {
     if (builder.grasp_ratios().size() != 1) {
       print_error("--shade shades region B4 for one ratio, but the grasps on the chart have " +
                         (builder.grasp_ratios().size() > figure::kMaxGraspCurves
@@ -165,13 +136,13 @@ int run_plot(const PlotOptions& options) {
     }
     chart_options.shaded_ratio = builder.grasp_ratios().front();
   }
-  if (output.title) {
-    chart_options.title = *output.title;
+  if (content.title) {
+    chart_options.title = *content.title;
   } else if (settings.title) {
     chart_options.title = *settings.title;
   }
   figure::Chart chart = std::move(builder).finish(chart_options);
-  if (!output.title && !settings.title) {
+  if (!content.title && !settings.title) {
     chart.title = "Initial Grasp Liftability Chart: " + std::to_string(chart.grasp_count) +
                   (chart.grasp_count == 1 ? " grasp" : " grasps") + " from " +
                   (from_stdin ? std::string("standard input") : base_name(path));
@@ -180,8 +151,46 @@ int run_plot(const PlotOptions& options) {
     print_error((from_stdin ? std::string("standard input") : path) +
                 " holds no grasps: drawing the bare chart");
   }
-  const int written = write_chart(chart, output, *destination, file.get());
+  const int written = write_chart(chart, image, *destination, target);
   return written != kSuccess ? written : status;
+}
+
+}  // namespace
+
+Subcommand add_plot_command(CLI::App& app) {
+  const auto options = std::make_shared<PlotOptions>();
+  CLI::App& command = *app.add_subcommand(
+      "plot", "Classify every grasp of a file and draw it on the chart, each with its curve C");
+  command.add_option("GRASPS", options->input,
+                     "CSV, JSON Lines or {\"grasps\": [...]} JSON file of grasps (- for "
+                     "standard input with --input-format); a JSON document may also carry "
+                     "\"title\", \"ratios\" and \"units\"")
+      ->required();
+  command.add_option("--input-format", options->input_format,
+                     "Input format when the extension does not tell")
+      ->check(CLI::IsMember({"csv", "jsonl", "json"}))
+      ->type_name("csv|jsonl|json");
+  add_image_output_options(command, options->image);
+  add_chart_content_options(command, options->content);
+  command.add_flag("--shade", options->content.shade,
+                   "When every grasp on the chart has the same ratio: shade region B4 below its "
+                   "curve C and say whether B3 holds");
+  command.add_flag("--keep-going", options->keep_going,
+                   "Draw the chart of the good records even if some are bad (the exit status "
+                   "is still 2)");
+  command.footer(
+      "Examples:\n"
+      "  iglic plot samples/fig7.json -o fig7.png\n"
+      "  iglic plot samples/paper-grasps.csv -o grasps.svg --degrees\n"
+      "  generate-grasps | iglic plot - --input-format csv -o chart.pdf\n"
+      "\n"
+      "Markers: jam square, break3 left-pointing triangle (contact 3, the left one, breaks),\n"
+      "break4 right-pointing triangle, break34 diamond, break3or4 circle; grasps outside the\n"
+      "chart (slide) are listed beside it. Over 30 grasps the names are left off, over 6\n"
+      "distinct ratios the grasps' own curves. Without -o the chart goes to GRASPS's name\n"
+      "with .png (or the --format's extension) in the working directory.\n"
+      + std::string(kExitStatusHelp));
+  return {&command, [options] { return run_plot(*options); }, {"--ratios"}};
 }
 
 }  // namespace iglic::cli
