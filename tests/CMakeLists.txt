@@ -26,6 +26,7 @@ iglic_add_test(core_tests
           core/boundary_tolerance_test.cc
           core/chart_geometry_test.cc
           core/liftability_test.cc
+          core/mirror_symmetry_test.cc
           core/wrench_test.cc
   LINKS iglic_core iglic_core_guard)
 iglic_add_test(figure_tests
