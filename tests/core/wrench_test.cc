@@ -79,11 +79,11 @@ TEST(DirectSolve, SupportForcesAtRestAreC30AndC40) {
 // before it every force is positive; for jam, no squeeze drives a support force to zero.
 TEST(DirectSolve, AgreesWithClosedFormsOnRandomGrasps) {
   RandomGrasps grasps;
-  std::array<int, 6> seen{};
+  PerOutcome<int> seen{};
   for (int i = 0; i < 10000; ++i) {
     const GraspConfiguration grasp = grasps.next();
     const LiftabilityResult result = classify(grasp);
-    ++seen[static_cast<std::size_t>(result.outcome)];
+    ++seen[outcome_index(result.outcome)];
     if (result.outcome == Outcome::slide) {
       // With one finger in the wrong half-plane, the x-balance (9) needs c1 < 0 when
       // c2 > 0: no squeeze with both fingers pushing holds the object. (With both fingers in
@@ -120,7 +120,7 @@ TEST(DirectSolve, AgreesWithClosedFormsOnRandomGrasps) {
     EXPECT_GT(before.minCoeff(), 0.0);
   }
   for (const Outcome outcome : {Outcome::slide, Outcome::jam, Outcome::break3, Outcome::break4}) {
-    EXPECT_GT(seen[static_cast<std::size_t>(outcome)], 500) << outcome_name(outcome);
+    EXPECT_GT(seen[outcome_index(outcome)], 500) << outcome_name(outcome);
   }
 }
 

@@ -20,15 +20,21 @@ enum class Outcome {
 };
 
 /// Every outcome, in declaration order: kAllOutcomes[i] has index i (outcome_index).
-inline constexpr std::array<Outcome, 6> kAllOutcomes{Outcome::slide,   Outcome::jam,
-                                                     Outcome::break3,  Outcome::break4,
-                                                     Outcome::break34, Outcome::break3or4};
+inline constexpr std::array kAllOutcomes{Outcome::slide,  Outcome::jam,     Outcome::break3,
+                                         Outcome::break4, Outcome::break34, Outcome::break3or4};
 inline constexpr std::size_t kOutcomeCount = kAllOutcomes.size();
 
 /// The outcome's position in kAllOutcomes, for arrays indexed by outcome.
 constexpr std::size_t outcome_index(Outcome outcome) {
   return static_cast<std::size_t>(outcome);
 }
+
+static_assert([] {
+  for (std::size_t i = 0; i < kOutcomeCount; ++i) {
+    if (outcome_index(kAllOutcomes[i]) != i) return false;
+  }
+  return true;
+}(), "kAllOutcomes lists the outcomes in declaration order");
 
 /// A count (or any value) per outcome, indexed by outcome_index.
 template <class T>
