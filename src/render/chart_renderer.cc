@@ -14,6 +14,8 @@
 #include <ctime>
 #include <memory>
 
+#include "iglic/core/angles.h"
+
 namespace iglic::render {
 namespace {
 
@@ -362,7 +364,7 @@ class ChartPainter {
         break;
       case Shape::circle:
         cairo_new_sub_path(cairo_);
-        cairo_arc(cairo_, cx, cy, 0.95 * s, 0.0, 2.0 * 3.14159265358979323846);
+        cairo_arc(cairo_, cx, cy, 0.95 * s, 0.0, kTwoPi);
         cairo_close_path(cairo_);
         break;
       case Shape::cross:
@@ -578,7 +580,7 @@ class ChartPainter {
     const double baseline_x = f.x0 - 7 - widest - 10;
     cairo_save(cairo_);
     cairo_translate(cairo_, baseline_x, 0.5 * (f.y0 + f.y1) + 0.5 * length);
-    cairo_rotate(cairo_, -0.5 * 3.14159265358979323846);
+    cairo_rotate(cairo_, -kHalfPi);
     set_colour(kText);
     cairo_move_to(cairo_, 0, 0);
     cairo_show_text(cairo_, up.c_str());
