@@ -42,7 +42,11 @@ iglic_add_test(io_tests
   LINKS iglic_io iglic_io_guard iglic_test_support nlohmann_json::nlohmann_json)
 iglic_add_test(render_tests
   SOURCES render/chart_renderer_test.cc
+          render/style_test.cc
   LINKS iglic_render iglic_render_guard iglic_test_support PkgConfig::Cairo)
+# The render layer's parts below its public API (style, canvas, surface painters) are
+# specified by their private headers.
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 iglic_add_test(cli_tests
   SOURCES cli/bad_input_corpus_test.cc
           cli/classify_command_test.cc

@@ -13,75 +13,13 @@
 #include <cmath>
 #include <ctime>
 #include <memory>
+#include <span>
 
 #include "iglic/core/angles.h"
+#include "style.h"
 
 namespace iglic::render {
 namespace {
-
-struct Rgb {
-  double red{};
-  double green{};
-  double blue{};
-};
-
-constexpr Rgb hex(unsigned value) {
-  return {((value >> 16) & 0xffU) / 255.0, ((value >> 8) & 0xffU) / 255.0,
-          (value & 0xffU) / 255.0};
-}
-
-constexpr Rgb kBlack = hex(0x000000);
-constexpr Rgb kWhite = hex(0xffffff);
-constexpr Rgb kText = hex(0x1a1a1a);
-constexpr Rgb kQuietText = hex(0x555555);
-constexpr Rgb kGrid = hex(0xe4e4e4);
-constexpr Rgb kMixedOutcomes = hex(0x444444);
-constexpr const char* kFont = "DejaVu Sans";
-
-// Okabe and Ito's colour-blind-safe palette; each outcome also has its own shape, so the
-// chart reads in greyscale too. Contact 3 is the left support contact and contact 4 the
-// right one, so their triangles point to the side that lifts.
-enum class Shape { square, triangle_left, triangle_right, diamond, circle, cross };
-
-Rgb outcome_colour(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::jam: return hex(0x009E73);        // bluish green
-    case Outcome::break3: return hex(0x0072B2);     // blue
-    case Outcome::break4: return hex(0xD55E00);     // vermillion
-    case Outcome::break34: return hex(0xCC79A7);    // reddish purple
-    case Outcome::break3or4: return hex(0xE69F00);  // orange
-    case Outcome::slide: return kBlack;
-  }
-  return kBlack;
-}
-
-Shape outcome_shape(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::jam: return Shape::square;
-    case Outcome::break3: return Shape::triangle_left;
-    case Outcome::break4: return Shape::triangle_right;
-    case Outcome::break34: return Shape::diamond;
-    case Outcome::break3or4: return Shape::circle;
-    case Outcome::slide: return Shape::cross;
-  }
-  return Shape::circle;
-}
-
-std::string_view outcome_description(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::jam: return "jams on the support";
-    case Outcome::break3: return "contact 3 (left) breaks";
-    case Outcome::break4: return "contact 4 (right) breaks";
-    case Outcome::break34: return "both break at once";
-    case Outcome::break3or4: return "in B3 and B4, t_g unknown";
-    case Outcome::slide: return "outside the chart: slides";
-  }
-  return "";
-}
-
-constexpr std::array<Outcome, 6> kLegendOrder{Outcome::jam,     Outcome::break3,
-                                              Outcome::break4,  Outcome::break34,
-                                              Outcome::break3or4, Outcome::slide};
 
 bool overlaps(const Box& a, const Box& b) {
   return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
@@ -103,13 +41,6 @@ struct Label {
   double size{};
   bool backdrop{};
 };
-
-// Sizes of the page, in page units.
-constexpr double kTickFont = 12;
-constexpr double kAxisFont = 13;
-constexpr double kTitleFont = 14;
-constexpr double kLabelFont = 11;
-constexpr double kLegendFont = 11;
 
 class ChartPainter {
  public:
@@ -169,6 +100,10 @@ class ChartPainter {
   }
   void set_colour(const Rgb& colour, double alpha = 1.0) {
     cairo_set_source_rgba(cairo_, colour.red, colour.green, colour.blue, alpha);
+  }
+  // Solid lines for no dashes.
+  void set_dashes(std::span<const double> dashes) {
+    cairo_set_dash(cairo_, dashes.data(), static_cast<int>(dashes.size()), 0.0);
   }
   // Draws `text` with its baseline at y; `align` 0 puts x at its left end, 0.5 at its
   // centre, 1 at its right end. Returns the box, which counts as a label.
@@ -242,8 +177,8 @@ class ChartPainter {
   bool crowded() const { return chart_.density != figure::MarkerDensity::few; }
   Rgb family_colour(double ratio) const {
     // With grasps on the chart the family steps back so that the data stand out.
-    if (data_on_chart()) return ratio == 0.0 ? hex(0x7a7a7a) : hex(0x9c9c9c);
-    return ratio == 0.0 ? kBlack : hex(0x4a4a4a);
+    if (data_on_chart()) return ratio == 0.0 ? kDistinguishedCurveBehindData : kCurveBehindData;
+    return ratio == 0.0 ? kBlack : kCurve;
   }
   Rgb grasp_curve_colour(const figure::GraspCurve& curve) const {
     return curve.outcome ? outcome_colour(*curve.outcome) : kMixedOutcomes;
@@ -263,7 +198,7 @@ class ChartPainter {
     if (chart_.shaded) {
       trace(chart_.shaded->polygon);
       cairo_close_path(cairo_);
-      set_colour(outcome_colour(Outcome::break4), 0.17);
+      set_colour(outcome_colour(Outcome::break4), kShadeAlpha);
       cairo_fill(cairo_);
     }
     draw_grid();
@@ -272,32 +207,32 @@ class ChartPainter {
     for (const figure::ChartCurve& curve : chart_.family) {
       trace(curve.points);
       if (crowded()) {
-        set_colour(kWhite, 0.8);
-        cairo_set_line_width(cairo_, 4.0);
+        set_colour(kWhite, kHaloAlpha);
+        cairo_set_line_width(cairo_, kHaloLineWidth);
         cairo_stroke_preserve(cairo_);
       }
       set_colour(family_colour(curve.ratio));
-      const double emphasis = data_on_chart() ? 1.0 : 1.3;
-      cairo_set_line_width(cairo_, curve.ratio == 0.0 ? emphasis + 0.3 : emphasis);
+      const double width = data_on_chart() ? kCurveLineWidthBehindData : kCurveLineWidth;
+      cairo_set_line_width(cairo_,
+                           curve.ratio == 0.0 ? width + kDistinguishedCurveExtraWidth : width);
       cairo_stroke(cairo_);
     }
-    const double dashes[] = {6.0, 4.0};
-    cairo_set_dash(cairo_, dashes, 2, 0.0);
-    cairo_set_line_width(cairo_, 1.7);
+    set_dashes(kDataCurveDashes);
+    cairo_set_line_width(cairo_, kDataCurveLineWidth);
     for (const figure::GraspCurve& curve : chart_.grasp_curves) {
       trace(curve.curve.points);
       if (crowded()) {
-        cairo_set_dash(cairo_, nullptr, 0, 0.0);
-        set_colour(kWhite, 0.8);
-        cairo_set_line_width(cairo_, 4.5);
+        set_dashes({});
+        set_colour(kWhite, kHaloAlpha);
+        cairo_set_line_width(cairo_, kDataCurveHaloLineWidth);
         cairo_stroke_preserve(cairo_);
-        cairo_set_dash(cairo_, dashes, 2, 0.0);
-        cairo_set_line_width(cairo_, 1.7);
+        set_dashes(kDataCurveDashes);
+        cairo_set_line_width(cairo_, kDataCurveLineWidth);
       }
       set_colour(grasp_curve_colour(curve));
       cairo_stroke(cairo_);
     }
-    cairo_set_dash(cairo_, nullptr, 0, 0.0);
+    set_dashes({});
 
     // Names first, since they matter most; then the curves' labels where they fit.
     std::vector<Label> labels;
@@ -306,7 +241,7 @@ class ChartPainter {
     place_curve_labels(labels, occupied);
     for (const Label& label : labels) {
       if (!label.backdrop) continue;
-      set_colour(kWhite, 0.88);
+      set_colour(kWhite, kBackdropAlpha);
       cairo_rectangle(cairo_, label.box.x0, label.box.y0, label.box.x1 - label.box.x0,
                       label.box.y1 - label.box.y0);
       cairo_fill(cairo_);
@@ -321,7 +256,7 @@ class ChartPainter {
     cairo_restore(cairo_);
 
     set_colour(kBlack);
-    cairo_set_line_width(cairo_, 1.0);
+    cairo_set_line_width(cairo_, kFrameLineWidth);
     const Box& f = layout_.frame;
     cairo_rectangle(cairo_, f.x0, f.y0, f.x1 - f.x0, f.y1 - f.y0);
     cairo_stroke(cairo_);
@@ -329,7 +264,7 @@ class ChartPainter {
 
   void draw_grid() {
     set_colour(kGrid);
-    cairo_set_line_width(cairo_, 0.8);
+    cairo_set_line_width(cairo_, kGridLineWidth);
     for (const figure::ChartTick& tick : chart_.psi2_ticks) {
       cairo_move_to(cairo_, x(tick.position), layout_.frame.y0);
       cairo_line_to(cairo_, x(tick.position), layout_.frame.y1);
@@ -389,8 +324,9 @@ class ChartPainter {
       return;
     }
     cairo_fill_preserve(cairo_);
-    set_colour(hex(0x202020));
-    cairo_set_line_width(cairo_, density == figure::MarkerDensity::few ? 0.9 : 0.5);
+    set_colour(kMarkerOutline);
+    cairo_set_line_width(cairo_, density == figure::MarkerDensity::few ? kMarkerOutlineWidth
+                                                                      : kSmallMarkerOutlineWidth);
     cairo_stroke(cairo_);
   }
   void draw_markers() {
@@ -531,7 +467,7 @@ class ChartPainter {
       if (!in_family) place_curve_label(curve.curve, grasp_curve_colour(curve), labels, occupied);
     }
     for (const figure::ChartCurve& curve : chart_.family) {
-      const Rgb colour = data_on_chart() ? hex(0x6a6a6a) : family_colour(curve.ratio);
+      const Rgb colour = data_on_chart() ? kCurveLabelBehindData : family_colour(curve.ratio);
       place_curve_label(curve, colour, labels, occupied);
     }
   }
@@ -540,7 +476,7 @@ class ChartPainter {
   void draw_axes() {
     const Box& f = layout_.frame;
     set_colour(kBlack);
-    cairo_set_line_width(cairo_, 1.0);
+    cairo_set_line_width(cairo_, kFrameLineWidth);
     // Ticks point inwards, so that nothing but text is drawn outside the frame.
     for (const figure::ChartTick& tick : chart_.psi2_ticks) {
       cairo_move_to(cairo_, x(tick.position), f.y1);
@@ -637,7 +573,7 @@ class ChartPainter {
       show_text(fitted(name, text_room), text_left, line, 0.0, kText);
       if (!description.empty()) {
         line += 13;
-        use_font(kLegendFont - 1);
+        use_font(kLegendDescriptionFont);
         show_text(fitted(description, text_room), text_left, line, 0.0, kQuietText);
       }
       line += 5;
@@ -658,14 +594,13 @@ class ChartPainter {
     }
     const auto line_symbol = [&](const Rgb& colour, bool dashed) {
       return [this, colour, dashed](double cx, double cy) {
-        const double dashes[] = {5.0, 3.0};
-        cairo_set_dash(cairo_, dashes, dashed ? 2 : 0, 0.0);
-        cairo_set_line_width(cairo_, 1.7);
+        set_dashes(dashed ? std::span<const double>(kLegendDashes) : std::span<const double>());
+        cairo_set_line_width(cairo_, kDataCurveLineWidth);
         set_colour(colour);
         cairo_move_to(cairo_, cx - 9, cy);
         cairo_line_to(cairo_, cx + 9, cy);
         cairo_stroke(cairo_);
-        cairo_set_dash(cairo_, nullptr, 0, 0.0);
+        set_dashes({});
       };
     };
     if (!chart_.grasp_curves.empty() || chart_.grasp_curves_omitted || chart_.shaded ||
@@ -690,11 +625,11 @@ class ChartPainter {
       const figure::ShadedRegion& region = *chart_.shaded;
       if (heading("Regions for " + figure::curve_label(region.ratio))) {
         entry("B4: contact 4 can break", "below C (15)", [&](double cx, double cy) {
-          set_colour(outcome_colour(Outcome::break4), 0.17);
+          set_colour(outcome_colour(Outcome::break4), kShadeAlpha);
           cairo_rectangle(cairo_, cx - 9, cy - 6, 18, 12);
           cairo_fill(cairo_);
           set_colour(kBlack);
-          cairo_set_line_width(cairo_, 0.6);
+          cairo_set_line_width(cairo_, kSwatchOutlineWidth);
           cairo_rectangle(cairo_, cx - 9, cy - 6, 18, 12);
           cairo_stroke(cairo_);
         });
@@ -719,7 +654,7 @@ class ChartPainter {
       }
     }
     if (truncated && room_for(14)) {
-      use_font(kLegendFont - 1);
+      use_font(kLegendDescriptionFont);
       line += 12;
       show_text("(more than fits here)", left, line, 0.0, kQuietText);
     }

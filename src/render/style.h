@@ -1,0 +1,111 @@
+#pragma once
+// How iglic's figures look, as values: the palette, a colour and a marker shape for each
+// outcome, the order in which a legend lists outcomes, the font and its sizes, and the line
+// widths. Every painter takes its looks from here, so that figures drawn side by side agree.
+// Sizes are in page units (pixels for PNG, points for SVG and PDF).
+
+#include <algorithm>
+#include <array>
+#include <string_view>
+
+#include "iglic/core/outcome.h"
+
+namespace iglic::render {
+
+/// A colour, each channel in [0, 1].
+struct Rgb {
+  double red{};
+  double green{};
+  double blue{};
+};
+
+/// The colour written 0xRRGGBB.
+constexpr Rgb hex(unsigned value) {
+  return {((value >> 16) & 0xffU) / 255.0, ((value >> 8) & 0xffU) / 255.0,
+          (value & 0xffU) / 255.0};
+}
+
+// ---- the palette ------------------------------------------------------------------------
+inline constexpr Rgb kBlack = hex(0x000000);
+inline constexpr Rgb kWhite = hex(0xffffff);
+inline constexpr Rgb kText = hex(0x1a1a1a);
+/// Secondary text: a legend entry's description, a note.
+inline constexpr Rgb kQuietText = hex(0x555555);
+inline constexpr Rgb kGrid = hex(0xe4e4e4);
+/// A curve shared by grasps of different outcomes.
+inline constexpr Rgb kMixedOutcomes = hex(0x444444);
+/// The outline of a filled marker.
+inline constexpr Rgb kMarkerOutline = hex(0x202020);
+/// Curves that are the figure's subject; the distinguished one (the chart's diagonal) is
+/// kBlack.
+inline constexpr Rgb kCurve = hex(0x4a4a4a);
+/// Curves stepping back behind data drawn over them, their distinguished one, and their
+/// labels.
+inline constexpr Rgb kCurveBehindData = hex(0x9c9c9c);
+inline constexpr Rgb kDistinguishedCurveBehindData = hex(0x7a7a7a);
+inline constexpr Rgb kCurveLabelBehindData = hex(0x6a6a6a);
+/// Opacity of a region's shading, in its outcome's colour.
+inline constexpr double kShadeAlpha = 0.17;
+/// Opacity of the white halo that keeps a line legible over a crowd of markers.
+inline constexpr double kHaloAlpha = 0.8;
+/// Opacity of the white backdrop behind a label drawn over data.
+inline constexpr double kBackdropAlpha = 0.88;
+
+// ---- outcomes ---------------------------------------------------------------------------
+/// The marker shapes. Contact 3 is the left support contact and contact 4 the right one,
+/// so their triangles point to the side that lifts.
+enum class Shape { square, triangle_left, triangle_right, diamond, circle, cross };
+
+/// The outcome's colour, from Okabe and Ito's colour-blind-safe palette; each outcome also
+/// has its own shape (outcome_shape), so a figure reads in greyscale too.
+Rgb outcome_colour(Outcome outcome);
+/// The outcome's marker shape, different for every outcome.
+Shape outcome_shape(Outcome outcome);
+/// A legend's few words on what the outcome means on the chart.
+std::string_view outcome_description(Outcome outcome);
+
+/// The order in which legends list outcomes (and crowds of markers are drawn): jams first,
+/// then the breaks, sliding last.
+inline constexpr std::array<Outcome, kOutcomeCount> kLegendOrder{
+    Outcome::jam,     Outcome::break3,    Outcome::break4,
+    Outcome::break34, Outcome::break3or4, Outcome::slide};
+static_assert(std::is_permutation(kLegendOrder.begin(), kLegendOrder.end(),
+                                  kAllOutcomes.begin(), kAllOutcomes.end()),
+              "the legend lists every outcome exactly once");
+
+// ---- text -------------------------------------------------------------------------------
+/// The one typeface, drawn as glyph outlines into SVG and PDF.
+inline constexpr const char* kFont = "DejaVu Sans";
+inline constexpr double kTickFont = 12;
+inline constexpr double kAxisFont = 13;
+inline constexpr double kTitleFont = 14;
+/// The names of markers and curves, inside the plot.
+inline constexpr double kLabelFont = 11;
+inline constexpr double kLegendFont = 11;
+/// A legend entry's description and the legend's notes.
+inline constexpr double kLegendDescriptionFont = 10;
+
+// ---- lines ------------------------------------------------------------------------------
+/// The plot's frame and its ticks.
+inline constexpr double kFrameLineWidth = 1.0;
+inline constexpr double kGridLineWidth = 0.8;
+/// Curves that are the figure's subject, the same stepping back behind data, and what the
+/// distinguished one (the chart's diagonal) adds to either.
+inline constexpr double kCurveLineWidth = 1.3;
+inline constexpr double kCurveLineWidthBehindData = 1.0;
+inline constexpr double kDistinguishedCurveExtraWidth = 0.3;
+/// A dashed curve of the data (a grasp's own curve), and its dash pattern.
+inline constexpr double kDataCurveLineWidth = 1.7;
+inline constexpr std::array<double, 2> kDataCurveDashes{6.0, 4.0};
+/// A legend's sample of a dashed curve: shorter dashes for its short line.
+inline constexpr std::array<double, 2> kLegendDashes{5.0, 3.0};
+/// The white halos under a solid and under a dashed curve over a crowd of markers.
+inline constexpr double kHaloLineWidth = 4.0;
+inline constexpr double kDataCurveHaloLineWidth = 4.5;
+/// The outline of a full-size and of a small marker (dots have none).
+inline constexpr double kMarkerOutlineWidth = 0.9;
+inline constexpr double kSmallMarkerOutlineWidth = 0.5;
+/// The outline of a legend's swatch of shading.
+inline constexpr double kSwatchOutlineWidth = 0.6;
+
+}  // namespace iglic::render
