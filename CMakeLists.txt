@@ -83,6 +83,7 @@ target_link_libraries(iglic_io PUBLIC iglic_core
 add_library(iglic_render STATIC
   src/render/chart_renderer.cc
   src/render/style.cc
+  src/render/surface.cc
 )
 target_include_directories(iglic_render PUBLIC src/render/include PRIVATE src/render)
 target_link_libraries(iglic_render PUBLIC iglic_figure

@@ -3,7 +3,6 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
-#include <fontconfig/fontconfig.h>
 #include <png.h>
 
 #include <algorithm>
@@ -16,6 +15,7 @@
 #include <span>
 
 #include "iglic/core/angles.h"
+#include "iglic/core/chart_geometry.h"
 #include "style.h"
 
 namespace iglic::render {
@@ -140,6 +140,7 @@ class ChartPainter {
     const double x0 = left + 0.5 * (room_x - side_);
     const double y0 = top + 0.5 * (room_y - side_);
     layout_.frame = {x0, y0, x0 + side_, y0 + side_};
+    layout_.window = {kChartPsi2Min, kChartPsi1Min, kChartPsi2Max, kChartPsi1Max};
     panel_ = {layout_.frame.x1 + 22, y0, std::max(layout_.frame.x1 + 22, width - 8),
               layout_.frame.y1};
   }
@@ -781,42 +782,6 @@ int device_pixels(double size, double scale) {
 
 }  // namespace
 
-double PageLayout::x_of(double psi2) const {
-  return frame.x0 + (psi2 - kChartPsi2Min) / (kChartPsi2Max - kChartPsi2Min) * (frame.x1 - frame.x0);
-}
-double PageLayout::y_of(double psi1) const {
-  return frame.y0 + (kChartPsi1Max - psi1) / (kChartPsi1Max - kChartPsi1Min) * (frame.y1 - frame.y0);
-}
-
-std::optional<ImageFormat> image_format_from_name(std::string_view name) {
-  if (name == "png") return ImageFormat::png;
-  if (name == "svg") return ImageFormat::svg;
-  if (name == "pdf") return ImageFormat::pdf;
-  return std::nullopt;
-}
-
-std::optional<ImageFormat> image_format_from_path(std::string_view path) {
-  const std::size_t dot = path.rfind('.');
-  const std::size_t slash = path.rfind('/');
-  if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash)) {
-    return std::nullopt;
-  }
-  std::string extension(path.substr(dot + 1));
-  for (char& c : extension) {
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  }
-  return image_format_from_name(extension);
-}
-
-std::string_view image_format_name(ImageFormat format) {
-  switch (format) {
-    case ImageFormat::png: return "png";
-    case ImageFormat::svg: return "svg";
-    case ImageFormat::pdf: return "pdf";
-  }
-  return "";
-}
-
 RenderResult render_chart(const figure::Chart& chart, const PageOptions& page, ImageFormat format) {
   assert(page.width >= kSmallestPage && page.width <= kLargestPage);
   assert(page.height >= kSmallestPage && page.height <= kLargestPage);
@@ -867,12 +832,6 @@ RenderResult render_chart(const figure::Chart& chart, const PageOptions& page, I
     result.error = cairo_status_to_string(cairo_surface_status(surface.get()));
   }
   return result;
-}
-
-void release_process_caches() {
-  // Cairo first, since it holds fontconfig patterns; then fontconfig's own configuration.
-  cairo_debug_reset_static_data();
-  FcFini();
 }
 
 RenderedImage render_image(const figure::Chart& chart, const PageOptions& page) {

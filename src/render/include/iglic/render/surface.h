@@ -1,0 +1,81 @@
+#pragma once
+// The page every figure is drawn on, and what comes out: PNG, SVG or PDF bytes, or pixels in
+// memory, with where things went on the page. Output is deterministic: the same figure and
+// options give the same bytes, since every file gets a fresh Cairo surface and a PDF is
+// dated by the options, never by the clock.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace iglic::render {
+
+enum class ImageFormat { png, svg, pdf };
+
+/// The format named by a path's extension (.png, .svg, .pdf, any case), if any.
+std::optional<ImageFormat> image_format_from_path(std::string_view path);
+/// The format named by `png`, `svg` or `pdf`, if any.
+std::optional<ImageFormat> image_format_from_name(std::string_view name);
+std::string_view image_format_name(ImageFormat format);
+
+/// The page. Sizes are pixels for PNG and points for SVG and PDF.
+struct PageOptions {
+  double width{800};
+  double height{600};
+  /// PNG only: device pixels per unit of width and height (2 for a high-DPI display).
+  double scale{1};
+  /// PDF creation and modification date, seconds since 1970-01-01 UTC.
+  std::int64_t document_time{946684800};  // 2000-01-01T00:00:00Z
+};
+
+/// Page sizes accepted (each of width and height), units of PageOptions.
+inline constexpr double kSmallestPage = 200;
+inline constexpr double kLargestPage = 10000;
+
+/// An axis-aligned box, x0 <= x1 and y0 <= y1: in page units with y down unless it says
+/// otherwise.
+struct Box {
+  double x0{};
+  double y0{};
+  double x1{};
+  double y1{};
+};
+
+/// Where things went on the page: the frame the figure's data are drawn in, what of the
+/// figure's own plane the frame shows, and the boxes of everything drawn outside the frame
+/// (text, a legend's sample markers and lines).
+struct PageLayout {
+  Box frame{};
+  /// The part of the figure's plane the frame shows, in the figure's units with y up: for
+  /// the chart psi2 across and psi1 up, radians. Precondition of x_of, y_of: not empty.
+  Box window{};
+  std::vector<Box> labels{};
+  /// Page position of a point of the figure's plane (page y runs down).
+  double x_of(double x) const;
+  double y_of(double y) const;
+};
+
+/// A figure as encoded bytes, or why Cairo could not make them.
+struct RenderResult {
+  std::string bytes{};
+  std::string error{};  ///< Empty on success.
+  PageLayout layout{};
+};
+
+/// A figure drawn into memory at `page.scale` device pixels per unit, for inspection:
+/// pixel (x, y) is 0xRRGGBB at rgb[y * width + x].
+struct RenderedImage {
+  int width{};
+  int height{};
+  std::vector<std::uint32_t> rgb{};
+  PageLayout layout{};
+};
+
+/// Releases the font caches that Cairo keeps for the whole process, so that a leak checker
+/// sees a clean exit. Call once no more drawing will be done; drawing after it works but
+/// loads the fonts again.
+void release_process_caches();
+
+}  // namespace iglic::render
