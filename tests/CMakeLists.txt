@@ -41,7 +41,8 @@ iglic_add_test(io_tests
   # nlohmann-json reads the writers' output back, independently of iglic's own readers.
   LINKS iglic_io iglic_io_guard iglic_test_support nlohmann_json::nlohmann_json)
 iglic_add_test(render_tests
-  SOURCES render/chart_renderer_test.cc
+  SOURCES render/canvas_test.cc
+          render/chart_renderer_test.cc
           render/style_test.cc
   LINKS iglic_render iglic_render_guard iglic_test_support PkgConfig::Cairo)
 # The render layer's parts below its public API (style, canvas, surface painters) are

@@ -1,0 +1,178 @@
+#pragma once
+// The drawing primitives every painter shares, over one cairo_t: text in the one font with
+// fixed options (widths, boxes, fitting with an ellipsis, aligned text, centred baselines),
+// paths (polylines, polygons, rectangles, the clip), markers by shape, labels placed where
+// they hide nothing, and a legend panel. Everything is in page units with y down. What
+// Cairo says well itself (strokes, fills, line widths, save and restore) a painter says to
+// Cairo directly, through Canvas::cairo().
+//
+// The order of calls is the picture: SVG and PDF record every one, so a painter that calls
+// these in the same order gets the same bytes.
+
+#include <cairo.h>
+
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "iglic/render/surface.h"
+#include "style.h"
+
+namespace iglic::render {
+
+/// A point on the page.
+struct PagePoint {
+  double x{};
+  double y{};
+};
+
+/// True if the boxes share more than an edge.
+bool overlaps(const Box& a, const Box& b);
+/// True if `inner` lies within `outer`, edges included.
+bool contains(const Box& outer, const Box& inner);
+/// `box` grown by `by` on every side (shrunk for a negative `by`).
+Box grown(const Box& box, double by);
+
+/// A piece of text placed on the page, to be drawn once everything it must keep clear of
+/// has been placed.
+struct Label {
+  std::string text{};
+  PagePoint baseline{};  ///< The left end of the baseline.
+  Box box{};             ///< The text's box with its padding: what must stay clear.
+  Rgb colour{};
+  double size{};  ///< Font size.
+  bool bold{};
+};
+
+/// Labels placed one at a time, each clear of the others, of what was occupied from the
+/// start, and of the edges of the bounds.
+class LabelPlacement {
+ public:
+  LabelPlacement(const Box& bounds, std::vector<Box> occupied);
+
+  /// True if `box` lies within the bounds and overlaps nothing occupied or placed.
+  bool is_free(const Box& box) const;
+  /// Places the first of `candidates` whose box is free and that `acceptable` (if given)
+  /// accepts. Returns false, placing nothing, if there is none.
+  bool place_first_free(std::span<const Label> candidates,
+                        const std::function<bool(const Label&)>& acceptable = {});
+  /// Places `label` where it is, free or not: for a label that must be shown somewhere.
+  void place_regardless(Label label);
+
+  /// The labels placed, in order.
+  const std::vector<Label>& labels() const { return labels_; }
+
+ private:
+  Box bounds_;
+  std::vector<Box> occupied_;
+  std::vector<Label> labels_;
+};
+
+/// A thin layer over a cairo_t, which it does not own.
+class Canvas {
+ public:
+  /// Sets the font options that keep text the same on every machine: greyscale
+  /// antialiasing, no hinting of outlines or metrics.
+  explicit Canvas(cairo_t* cairo);
+
+  /// The Cairo context, for what this class does not wrap.
+  cairo_t* cairo() const { return cairo_; }
+
+  // ---- colour and lines -----------------------------------------------------------------
+  void set_colour(const Rgb& colour, double alpha = 1.0);
+  /// The dash pattern of lines stroked from now on (lengths in page units); empty for solid
+  /// lines.
+  void set_dashes(std::span<const double> dashes);
+
+  // ---- text -----------------------------------------------------------------------------
+  /// Selects kFont at `size` for the text that follows.
+  void use_font(double size, bool bold = false);
+  /// The current font's ascent, descent and line height.
+  cairo_font_extents_t font_extents();
+  /// How far `text` advances in the current font.
+  double text_width(const std::string& text);
+  /// The box of `text` in the current font with the left end of its baseline at (x, y).
+  Box text_box(const std::string& text, double x, double y);
+  /// `text` cut, with an ellipsis, to at most `width` in the current font, whole UTF-8
+  /// characters at a time.
+  std::string fitted(std::string text, double width);
+  /// The baseline that centres the current font's capital letters on y.
+  double centred_baseline(double y);
+  /// Draws `text` with its baseline at y; `align` 0 puts x at its left end, 0.5 at its
+  /// centre, 1 at its right end. Returns its box.
+  Box show_text(const std::string& text, double x, double y, double align, const Rgb& colour);
+
+  // ---- paths ----------------------------------------------------------------------------
+  /// Starts a new path: the polyline through `points`.
+  void trace_polyline(std::span<const PagePoint> points);
+  /// Starts a new path: the polygon through `points`.
+  void trace_polygon(std::span<const PagePoint> points);
+  /// Adds `box` to the path as a rectangle.
+  void add_rectangle(const Box& box);
+  /// Restricts drawing to `box` until the next cairo_restore.
+  void clip_to(const Box& box);
+
+  // ---- markers --------------------------------------------------------------------------
+  /// Adds a marker of `shape` centred on (x, y) to the path; `size` is about its radius.
+  void trace_marker(Shape shape, double x, double y, double size);
+  /// Paints the path as markers of `shape` and `size` in `colour`: crosses are stroked, the
+  /// other shapes filled and, unless `outline_width` is 0, outlined in kMarkerOutline.
+  void paint_marker_path(Shape shape, const Rgb& colour, double size, double outline_width);
+  /// One marker on a new path: trace_marker, then paint_marker_path.
+  void draw_marker(Shape shape, double x, double y, double size, const Rgb& colour,
+                   double outline_width);
+
+  // ---- labels ---------------------------------------------------------------------------
+  /// A label of `text` in the current font with the left end of its baseline at (x, y).
+  Label label_at(const std::string& text, double x, double y, const Rgb& colour);
+  /// A label of `text` in the current font centred on (x, y).
+  Label label_centred_on(const std::string& text, double x, double y, const Rgb& colour);
+  /// Places for a label of `text` beside a point (x, y) with `gap` left clear around it, best
+  /// first: right, left, above, below, then further up and down on either side, so that
+  /// the labels of points that coincide stack up in a column.
+  std::vector<Label> labels_beside(const std::string& text, double x, double y, double gap,
+                                   const Rgb& colour);
+  /// The white backdrops of `labels`, which keep them legible over lines.
+  void paint_backdrops(std::span<const Label> labels);
+  /// The text of `labels`, each in its own font and colour.
+  void show_labels(std::span<const Label> labels);
+
+ private:
+  cairo_t* cairo_;
+  double font_size_{};
+  bool font_bold_{};
+};
+
+/// A legend drawn down a column of the page: headings, entries with a symbol, and a note
+/// when not every entry fitted. The box of every text it draws, and at the end the whole
+/// panel's box, go to `labels`.
+class LegendPanel {
+ public:
+  /// Draws a sample (a marker, a line, a swatch) centred on (x, y).
+  using Symbol = std::function<void(double x, double y)>;
+
+  /// A panel from the top of `column`, as wide as it, down to `bottom` at most.
+  LegendPanel(Canvas& canvas, const Box& column, double bottom, std::vector<Box>& labels);
+
+  /// Starts a section headed `text`; false, drawing nothing, if it has no room.
+  bool heading(const std::string& text);
+  /// An entry: `symbol` at the left, then `name` and, below it, a quieter `description`
+  /// unless that is empty. Left out, for the closing note, if it has no room.
+  void entry(const std::string& name, const std::string& description, const Symbol& symbol = {});
+  /// Ends the panel: says "(more than fits here)" if an entry was left out and the note has
+  /// room, and adds the whole panel's box to the labels, since its symbols are drawn too.
+  void finish();
+
+ private:
+  bool room_for(double height) const { return line_ + height <= bottom_; }
+
+  Canvas& canvas_;
+  Box column_;
+  double bottom_;
+  std::vector<Box>& labels_;
+  double line_;
+  bool truncated_{};
+};
+
+}  // namespace iglic::render
