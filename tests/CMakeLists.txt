@@ -44,6 +44,7 @@ iglic_add_test(render_tests
   SOURCES render/canvas_test.cc
           render/chart_renderer_test.cc
           render/style_test.cc
+          render/surface_test.cc
   LINKS iglic_render iglic_render_guard iglic_test_support PkgConfig::Cairo)
 # The render layer's parts below its public API (style, canvas, surface painters) are
 # specified by their private headers.

@@ -5,6 +5,7 @@
 // dated by the options, never by the clock.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -72,6 +73,24 @@ struct RenderedImage {
   std::vector<std::uint32_t> rgb{};
   PageLayout layout{};
 };
+
+class Canvas;  // The render layer's drawing primitives, private to it (src/render/canvas.h).
+
+/// Paints a figure on a canvas in the page's units, y down, and says where things went. The
+/// page starts blank (black pixels in a PNG, transparent in SVG and PDF), so a painter
+/// paints its own background. Painters are the render layer's own: each figure's public
+/// header wraps its painter in render_page and render_page_image.
+using Painter = std::function<PageLayout(Canvas& canvas)>;
+
+/// What `paint` draws, on a fresh surface of `page` in `format`, encoded. A PDF is dated by
+/// page.document_time and, unless `title` is empty, titled `title`. Precondition: width and
+/// height within [kSmallestPage, kLargestPage], scale in (0, 8].
+RenderResult render_page(const PageOptions& page, ImageFormat format, const std::string& title,
+                         const Painter& paint);
+
+/// What `paint` draws, in memory at `page.scale` device pixels per unit: the pixels a PNG
+/// of render_page holds.
+RenderedImage render_page_image(const PageOptions& page, const Painter& paint);
 
 /// Releases the font caches that Cairo keeps for the whole process, so that a leak checker
 /// sees a clean exit. Call once no more drawing will be done; drawing after it works but
