@@ -1,0 +1,19 @@
+#pragma once
+// The chart's painter: the plot frame with the grid, region B4 shaded, the curves C (15)
+// and the grasps' own, the grasps' markers and the labels that fit, inward ticks with their
+// labels and the axis titles, the title, and beside the plot the legend, so that it never
+// covers data. A few grasps are drawn over the curves, which step back in grey; a crowd is
+// drawn under them, and the curves keep a white halo to read on it.
+
+#include "iglic/figure/chart_figure.h"
+#include "iglic/render/surface.h"
+
+namespace iglic::render {
+
+/// Draws `chart` on `canvas` across a page of `page.width` by `page.height`. The layout's
+/// frame is the plot, its window the chart's square (kChartPsi2Min..kChartPsi2Max across,
+/// kChartPsi1Min..kChartPsi1Max up), its labels the boxes of what is drawn outside the
+/// frame: tick labels, axis titles, the title, the legend.
+PageLayout paint_chart(Canvas& canvas, const figure::Chart& chart, const PageOptions& page);
+
+}  // namespace iglic::render
