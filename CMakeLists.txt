@@ -53,6 +53,8 @@ add_library(iglic_core STATIC
   src/core/liftability.cc
   src/core/number_format.cc
   src/core/outcome.cc
+  src/core/polygon.cc
+  src/core/simple_polygon.cc
   src/core/wrench.cc
 )
 target_include_directories(iglic_core PUBLIC src/core/include)

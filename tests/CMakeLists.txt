@@ -27,8 +27,11 @@ iglic_add_test(core_tests
           core/chart_geometry_test.cc
           core/liftability_test.cc
           core/mirror_symmetry_test.cc
+          core/polygon_test.cc
           core/wrench_test.cc
   LINKS iglic_core iglic_core_guard)
+# The core's tests share hand-made objects and random polygons (core/object_fixtures.h).
+target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 iglic_add_test(figure_tests
   SOURCES figure/chart_figure_test.cc
   LINKS iglic_figure iglic_figure_guard)

@@ -22,4 +22,10 @@ void append_rounded_number(std::string& out, double value, int significant_digit
   out.append(buffer.data(), result.ptr);
 }
 
+std::string rounded_number(double value, int significant_digits) {
+  std::string text;
+  append_rounded_number(text, value, significant_digits);
+  return text;
+}
+
 }  // namespace iglic

@@ -14,4 +14,7 @@ void append_number(std::string& out, double value);
 /// to be read by people.
 void append_rounded_number(std::string& out, double value, int significant_digits);
 
+/// `value` as append_rounded_number writes it, for sentences that quote numbers.
+std::string rounded_number(double value, int significant_digits);
+
 }  // namespace iglic

@@ -20,6 +20,18 @@ inline constexpr double kBoundaryTolerance = 1e-12;
 /// that both support contacts break at once (`break34`). Fixed by the project's contract.
 inline constexpr double kEqualLiftoffTolerance = 1e-9;
 
+/// Fraction of an object's size (the diagonal of its bounding box) within which a point
+/// counts as on its boundary, and two parts of the boundary as touching. One reach serves
+/// every such question (a finger point snapped to the boundary, a vertex on another edge,
+/// an edge too short to have a direction, a vertex resting on the support, the weight's
+/// line of action through a support contact) so that "on the boundary" means one thing:
+/// were two edges that do not share a vertex closer than the snapping reach, a finger
+/// snapped there could land on either, with different normals. Coordinates written as
+/// decimals are off by a few 1e-16 of the object's size, so points meant to coincide do
+/// within the reach with six digits to spare, and it is far below any physical feature
+/// (a nanometre on a metre-long object). docs/tolerance.md states what follows from it.
+inline constexpr double kOnBoundaryTolerance = 1e-9;
+
 /// Sign of `value` with a dead band: -1 if value < -band, +1 if value > band, else 0.
 /// `scale` is the magnitude of the terms that make up `value` (at least 0).
 constexpr int sign_with_tolerance(double value, double scale) {
