@@ -52,6 +52,7 @@ add_library(iglic_core STATIC
   src/core/chart_geometry.cc
   src/core/liftability.cc
   src/core/number_format.cc
+  src/core/object.cc
   src/core/outcome.cc
   src/core/polygon.cc
   src/core/simple_polygon.cc

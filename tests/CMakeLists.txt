@@ -27,6 +27,7 @@ iglic_add_test(core_tests
           core/chart_geometry_test.cc
           core/liftability_test.cc
           core/mirror_symmetry_test.cc
+          core/object_test.cc
           core/polygon_test.cc
           core/wrench_test.cc
   LINKS iglic_core iglic_core_guard)

@@ -1,0 +1,239 @@
+#include "iglic/core/object.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "iglic/core/angles.h"
+#include "iglic/core/number_format.h"
+
+namespace iglic {
+namespace {
+
+bool is_finite(PlanarPoint p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+// The turn of `angle` radians counter-clockwise about `centre`.
+struct Turn {
+  PlanarPoint centre{};
+  double angle{};
+
+  PlanarPoint operator()(PlanarPoint p) const {
+    if (angle == 0.0) return p;
+    const double c = std::cos(angle);
+    const double s = std::sin(angle);
+    const double dx = p.x - centre.x;
+    const double dy = p.y - centre.y;
+    return {centre.x + c * dx - s * dy, centre.y + s * dx + c * dy};
+  }
+};
+
+// The vertex farthest beyond edge k's line, on the side away from the object, and how far.
+std::pair<std::size_t, double> overhang(const Polygon& polygon, std::size_t k) {
+  const double normal = inward_normal_angle(polygon, k);
+  const PlanarPoint start = polygon.vertices[k];
+  std::pair<std::size_t, double> farthest{k, 0.0};
+  for (std::size_t i = 0; i < polygon.vertices.size(); ++i) {
+    const PlanarPoint p = polygon.vertices[i];
+    const double beyond =
+        -((p.x - start.x) * std::cos(normal) + (p.y - start.y) * std::sin(normal));
+    if (beyond > farthest.second) farthest = {i, beyond};
+  }
+  return farthest;
+}
+
+// Where a finger touches the boundary of `polygon` (already turned as the object rests),
+// or why it cannot.
+std::variant<PlacedFinger, FingerProblem> place_finger(const FingerDescription& finger,
+                                                       const Polygon& polygon, const Turn& turn,
+                                                       double support_height, double reach) {
+  const std::size_t n = polygon.vertices.size();
+  if (finger.normal_angle && !std::isfinite(*finger.normal_angle)) return FingerNotFinite{};
+  PlacedFinger placed;
+  placed.name = finger.name;
+  if (const auto* on_edge = std::get_if<EdgePosition>(&finger.where)) {
+    if (on_edge->edge >= n) return FingerEdgeOutOfRange{on_edge->edge, n};
+    if (!(on_edge->at > 0.0 && on_edge->at < 1.0)) return FingerPositionNotInsideEdge{on_edge->at};
+    const Segment edge = polygon_edge(polygon, on_edge->edge);
+    placed.edge = on_edge->edge;
+    placed.at = on_edge->at;
+    placed.point = {edge.start.x + on_edge->at * (edge.end.x - edge.start.x),
+                    edge.start.y + on_edge->at * (edge.end.y - edge.start.y)};
+  } else {
+    const PlanarPoint given = std::get<PlanarPoint>(finger.where);
+    if (!is_finite(given)) return FingerNotFinite{};
+    const BoundaryPoint nearest = nearest_boundary_point(polygon, turn(given));
+    if (nearest.where.distance > reach) return FingerOffBoundary{nearest.where.distance, reach};
+    placed.edge = nearest.edge;
+    placed.at = nearest.where.at;
+    placed.point = nearest.where.point;
+  }
+  // Within the reach of a vertex the finger is at it, whichever way it was given.
+  const Segment edge = polygon_edge(polygon, placed.edge);
+  const double to_start = std::hypot(placed.point.x - edge.start.x, placed.point.y - edge.start.y);
+  const double to_end = std::hypot(placed.point.x - edge.end.x, placed.point.y - edge.end.y);
+  if (std::min(to_start, to_end) <= reach) {
+    const bool at_start = to_start <= to_end;
+    const std::size_t vertex = at_start ? placed.edge : (placed.edge + 1) % n;
+    if (!finger.normal_angle) return FingerAtVertex{vertex};
+    placed.vertex = vertex;
+    placed.point = at_start ? edge.start : edge.end;
+    placed.at = at_start ? 0.0 : 1.0;
+  }
+  if (placed.point.y <= support_height + reach) return FingerOnSupport{placed.point};
+  placed.normal_given = finger.normal_angle.has_value();
+  placed.normal_angle = finger.normal_angle
+                            ? normalize_to_minus_pi_pi(*finger.normal_angle + turn.angle)
+                            : inward_normal_angle(polygon, placed.edge);
+  return placed;
+}
+
+}  // namespace
+
+std::variant<PlacedObject, ObjectError> place_object(const ObjectDescription& object) {
+  if (auto error = polygon_error(object.polygon)) return ObjectError{*error};
+  if (object.centre_of_gravity && !is_finite(*object.centre_of_gravity)) {
+    return CentreOfGravityNotFinite{*object.centre_of_gravity};
+  }
+  PlacedObject placed;
+  placed.name = object.name;
+  placed.polygon = object.polygon;
+  placed.reach = boundary_reach(object.polygon);
+  const std::size_t n = object.polygon.vertices.size();
+
+  Turn turn;
+  if (object.rest_on_edge) {
+    const std::size_t k = *object.rest_on_edge;
+    if (k >= n) return RestEdgeOutOfRange{k, n};
+    // An edge of the convex hull has every vertex on the object's side of its line.
+    const auto [vertex, beyond] = overhang(object.polygon, k);
+    if (beyond > placed.reach) return RestEdgeNotOnHull{k, vertex, beyond};
+    // Turn the edge's inward normal to point straight up, +y.
+    turn = {object.polygon.vertices[k],
+            normalize_to_minus_pi_pi(kHalfPi - inward_normal_angle(object.polygon, k))};
+    std::transform(placed.polygon.vertices.begin(), placed.polygon.vertices.end(),
+                   placed.polygon.vertices.begin(), turn);
+  }
+  placed.turned_by = turn.angle;
+  placed.turned_about = turn.centre;
+  placed.centre_of_gravity = object.centre_of_gravity ? turn(*object.centre_of_gravity)
+                                                      : area_centroid(placed.polygon);
+
+  // Contacts 3 and 4: the extreme vertices on the support line; an edge lying on it
+  // contributes its endpoints, which are such vertices.
+  const std::vector<PlanarPoint>& v = placed.polygon.vertices;
+  placed.support_height =
+      std::min_element(v.begin(), v.end(), [](PlanarPoint a, PlanarPoint b) { return a.y < b.y; })
+          ->y;
+  double x3 = INFINITY;
+  double x4 = -INFINITY;
+  for (const PlanarPoint p : v) {
+    if (p.y > placed.support_height + placed.reach) continue;
+    x3 = std::min(x3, p.x);
+    x4 = std::max(x4, p.x);
+  }
+  placed.contact_3 = {x3, placed.support_height};
+  placed.contact_4 = {x4, placed.support_height};
+  if (x4 - x3 <= placed.reach) return RestsOnOnePoint{placed.contact_3};
+  // Inequality (7): the weight passes strictly between the support contacts.
+  const double xg = placed.centre_of_gravity.x;
+  if (!(xg - x3 > placed.reach && x4 - xg > placed.reach)) {
+    return WeightOutsideSupport{xg, x3, x4};
+  }
+
+  const std::size_t count = object.fingers.size();
+  if (count < kMinFingers || count > kMaxFingers) return FingerCountOutOfRange{count};
+  for (std::size_t i = 0; i < count; ++i) {
+    const FingerDescription& finger = object.fingers[i];
+    auto result = place_finger(finger, placed.polygon, turn, placed.support_height, placed.reach);
+    if (auto* problem = std::get_if<FingerProblem>(&result)) {
+      return FingerError{i, finger.name, *problem};
+    }
+    placed.fingers.push_back(std::get<PlacedFinger>(std::move(result)));
+  }
+  return placed;
+}
+
+std::string finger_label(std::size_t finger, const std::string& name) {
+  std::string label = "finger " + std::to_string(finger);
+  if (!name.empty()) label += " (" + name + ")";
+  return label;
+}
+
+namespace {
+
+constexpr int kSentenceDigits = 3;
+
+std::string number(double value) { return rounded_number(value, kSentenceDigits); }
+
+std::string sentence(const PolygonError& e) { return describe(e); }
+
+std::string sentence(const CentreOfGravityNotFinite&) {
+  return "the centre of gravity has a coordinate that is not a finite number";
+}
+
+std::string sentence(const RestEdgeOutOfRange& e) {
+  return "there is no edge " + std::to_string(e.edge) + " to rest on: the polygon has " +
+         std::to_string(e.edge_count) + " edges";
+}
+
+std::string sentence(const RestEdgeNotOnHull& e) {
+  return "edge " + std::to_string(e.edge) +
+         " is not an edge of the convex hull, so the object cannot rest on it (vertex " +
+         std::to_string(e.vertex) + " is " + number(e.overhang) + " beyond its line)";
+}
+
+std::string sentence(const RestsOnOnePoint& e) {
+  return "the object touches the support at one point only (x = " + number(e.point.x) +
+         "), so it cannot rest on it";
+}
+
+std::string sentence(const WeightOutsideSupport& e) {
+  return "the weight's line of action (x = " + number(e.weight_x) +
+         ") does not pass strictly between the support contacts (x = " + number(e.contact_3_x) +
+         " and " + number(e.contact_4_x) + "): the object would tip over";
+}
+
+std::string sentence(const FingerCountOutOfRange& e) {
+  return "an object takes " + std::to_string(kMinFingers) + " to " + std::to_string(kMaxFingers) +
+         " fingers, not " + std::to_string(e.count);
+}
+
+std::string problem(const FingerEdgeOutOfRange& e) {
+  return "is on edge " + std::to_string(e.edge) + ", but the polygon has " +
+         std::to_string(e.edge_count) + " edges";
+}
+
+std::string problem(const FingerPositionNotInsideEdge& e) {
+  return "is at " + number(e.at) + " along its edge, which must lie strictly between 0 and 1";
+}
+
+std::string problem(const FingerNotFinite&) {
+  return "has a coordinate or a normal that is not a finite number";
+}
+
+std::string problem(const FingerOffBoundary& e) {
+  return "is " + number(e.distance) + " from the boundary (snapping reaches " + number(e.reach) +
+         ")";
+}
+
+std::string problem(const FingerAtVertex& e) {
+  return "is at vertex " + std::to_string(e.vertex) +
+         ", where the boundary has no single normal: give its normal";
+}
+
+std::string problem(const FingerOnSupport&) {
+  return "is on the part of the boundary that rests on the support, which no finger reaches";
+}
+
+std::string sentence(const FingerError& e) {
+  return finger_label(e.finger, e.name) + " " +
+         std::visit([](const auto& p) { return problem(p); }, e.problem);
+}
+
+}  // namespace
+
+std::string describe(const ObjectError& error) {
+  return std::visit([](const auto& e) { return sentence(e); }, error);
+}
+
+}  // namespace iglic
