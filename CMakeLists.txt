@@ -50,6 +50,7 @@ iglic_layer_guard(iglic_render_guard render nlohmann cli11)
 add_library(iglic_core STATIC
   src/core/angles.cc
   src/core/chart_geometry.cc
+  src/core/contact_warnings.cc
   src/core/liftability.cc
   src/core/number_format.cc
   src/core/object.cc
