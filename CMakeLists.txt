@@ -57,6 +57,7 @@ add_library(iglic_core STATIC
   src/core/outcome.cc
   src/core/polygon.cc
   src/core/simple_polygon.cc
+  src/core/two_finger_grasp.cc
   src/core/wrench.cc
 )
 target_include_directories(iglic_core PUBLIC src/core/include)

@@ -30,6 +30,7 @@ iglic_add_test(core_tests
           core/mirror_symmetry_test.cc
           core/object_test.cc
           core/polygon_test.cc
+          core/two_finger_grasp_test.cc
           core/wrench_test.cc
   LINKS iglic_core iglic_core_guard)
 # The core's tests share hand-made objects and random polygons (core/object_fixtures.h).

@@ -1,0 +1,107 @@
+#include "iglic/core/two_finger_grasp.h"
+
+#include <cassert>
+#include <cmath>
+
+#include "iglic/core/angles.h"
+#include "iglic/core/tolerance.h"
+
+namespace iglic {
+namespace {
+
+HorizontalPush push_of(const PlacedFinger& finger) {
+  // Regions S (10) and S' (11): cos psi is at most 1 in size, so that is its scale.
+  switch (sign_with_tolerance(std::cos(finger.normal_angle), 1.0)) {
+    case -1: return HorizontalPush::toward_minus_x;
+    case 1: return HorizontalPush::toward_plus_x;
+    default: return HorizontalPush::neither;
+  }
+}
+
+std::string direction_words(HorizontalPush push) {
+  switch (push) {
+    case HorizontalPush::toward_minus_x: return "toward -x";
+    case HorizontalPush::toward_plus_x: return "toward +x";
+    case HorizontalPush::neither: return "straight up or down";
+  }
+  assert(false && "unknown HorizontalPush");
+  return "";
+}
+
+}  // namespace
+
+TwoFingerAnalysis analyze_two_fingers(const PlacedObject& object, std::size_t a, std::size_t b) {
+  assert(a != b && a < object.fingers.size() && b < object.fingers.size());
+  const HorizontalPush push_a = push_of(object.fingers[a]);
+  const HorizontalPush push_b = push_of(object.fingers[b]);
+  TwoFingerGrasp grasp;
+  if (push_a == HorizontalPush::toward_minus_x && push_b == HorizontalPush::toward_plus_x) {
+    grasp.finger_1 = a;
+    grasp.finger_2 = b;
+  } else if (push_b == HorizontalPush::toward_minus_x && push_a == HorizontalPush::toward_plus_x) {
+    grasp.finger_1 = b;
+    grasp.finger_2 = a;
+  } else {
+    return FingersDoNotOppose{{a, b},
+                              {object.fingers[a].name, object.fingers[b].name},
+                              {push_a, push_b}};
+  }
+  const PlacedFinger& finger_1 = object.fingers[grasp.finger_1];
+  const PlacedFinger& finger_2 = object.fingers[grasp.finger_2];
+  const double psi1 = finger_1.normal_angle;
+  const double psi2 = finger_2.normal_angle;
+  grasp.contact_3 = object.contact_3;
+  grasp.contact_4 = object.contact_4;
+  grasp.centre_of_gravity = object.centre_of_gravity;
+
+  // q = p1 + lambda n1 on the vertical through contact 4 (docs/model.md, conventions).
+  const double lambda = (object.contact_4.x - finger_1.point.x) / std::cos(psi1);
+  grasp.summing_point = {object.contact_4.x, finger_1.point.y + lambda * std::sin(psi1)};
+  const PlanarPoint q = grasp.summing_point;
+  grasp.t2 = moment_arm(finger_2.point, psi2, q);
+  grasp.t3 = moment_arm(object.contact_3, kHalfPi, q);
+  grasp.t_g = moment_arm(object.centre_of_gravity, -kHalfPi, q);
+
+  // Eq. (1): W about q, moment arms in units of |t3| so that its rows have like sizes
+  // (which leaves the null space as it is). t1 and t4 are zero but for rounding.
+  const double unit = std::abs(grasp.t3);
+  const std::array<PlanarContact, 4> contacts{{
+      {psi1, moment_arm(finger_1.point, psi1, q) / unit},
+      {psi2, grasp.t2 / unit},
+      {kHalfPi, grasp.t3 / unit},
+      {kHalfPi, moment_arm(object.contact_4, kHalfPi, q) / unit},
+  }};
+  const Eigen::MatrixXd basis = null_space_basis(wrench_matrix(contacts));
+  // With cos psi1 != 0 and t3 != 0, fingers 1 and the support span the plane's wrenches,
+  // so W has rank 3 and the null space is the line of Eq. (3).
+  assert(basis.cols() == 1);
+  const Eigen::VectorXd direction = basis.col(0) / basis(1, 0);  // scaled to c2 = 1
+  grasp.n21 = direction(0);
+  grasp.n23 = direction(2);
+  grasp.n24 = direction(3);
+
+  grasp.configuration = {psi1, psi2, grasp.t2 / grasp.t3, grasp.t_g / grasp.t3};
+  assert(!grasp_configuration_error(grasp.configuration));
+  grasp.result = classify(grasp.configuration);
+  return grasp;
+}
+
+Outcome outcome_of(const TwoFingerAnalysis& analysis) {
+  if (const auto* grasp = std::get_if<TwoFingerGrasp>(&analysis)) return grasp->result.outcome;
+  return Outcome::slide;
+}
+
+std::string describe(const FingersDoNotOppose& reason) {
+  const std::string first = finger_label(reason.fingers[0], reason.names[0]);
+  const std::string second = finger_label(reason.fingers[1], reason.names[1]);
+  std::string text;
+  if (reason.pushes[0] == reason.pushes[1] && reason.pushes[0] != HorizontalPush::neither) {
+    text = first + " and " + second + " both push " + direction_words(reason.pushes[0]);
+  } else {
+    text = first + " pushes " + direction_words(reason.pushes[0]) + " and " + second +
+           " pushes " + direction_words(reason.pushes[1]);
+  }
+  return text + ", so nothing balances them along the frictionless support: the object slides";
+}
+
+}  // namespace iglic
