@@ -51,6 +51,7 @@ add_library(iglic_core STATIC
   src/core/angles.cc
   src/core/chart_geometry.cc
   src/core/contact_warnings.cc
+  src/core/finger_feasibility.cc
   src/core/liftability.cc
   src/core/number_format.cc
   src/core/object.cc

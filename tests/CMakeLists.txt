@@ -26,6 +26,7 @@ iglic_add_test(core_tests
           core/boundary_tolerance_test.cc
           core/chart_geometry_test.cc
           core/contact_warnings_test.cc
+          core/finger_feasibility_test.cc
           core/liftability_test.cc
           core/mirror_symmetry_test.cc
           core/object_test.cc
