@@ -54,6 +54,43 @@ bool consecutive(std::size_t a, std::size_t b, std::size_t n) {
 
 int sign(double value) { return (value > 0.0) - (value < 0.0); }
 
+// The squared distance from `point` to `segment`: the sweeps compare squares with the
+// squared reach, on coordinates scaled to the unit size, sparing a square root per test.
+double squared_distance(PlanarPoint point, const Segment& segment) {
+  const double dx = segment.end.x - segment.start.x;
+  const double dy = segment.end.y - segment.start.y;
+  const double px = point.x - segment.start.x;
+  const double py = point.y - segment.start.y;
+  const double at = std::clamp((px * dx + py * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  const double ex = px - at * dx;
+  const double ey = py - at * dy;
+  return ex * ex + ey * ey;
+}
+
+// True where two edges (of non-zero length) come within `reach` of each other. Most pairs
+// the sweeps measure are far apart, so their bounding boxes, widened by the reach, settle
+// it first; then crossing, then the nearest endpoint, as in segment_distance.
+bool within_reach(const Segment& a, const Segment& b, double reach) {
+  const auto apart = [reach](double a0, double a1, double b0, double b1) {
+    return std::min(a0, a1) - reach > std::max(b0, b1) || std::min(b0, b1) - reach > std::max(a0, a1);
+  };
+  if (apart(a.start.x, a.end.x, b.start.x, b.end.x) || apart(a.start.y, a.end.y, b.start.y, b.end.y)) {
+    return false;
+  }
+  const auto opposite = [](double u, double v) { return (u < 0.0 && v > 0.0) || (u > 0.0 && v < 0.0); };
+  if (opposite(cross_product(a.start, a.end, b.start), cross_product(a.start, a.end, b.end)) &&
+      opposite(cross_product(b.start, b.end, a.start), cross_product(b.start, b.end, a.end))) {
+    return true;
+  }
+  const double squared_reach = reach * reach;
+  return squared_distance(b.start, a) <= squared_reach || squared_distance(b.end, a) <= squared_reach ||
+         squared_distance(a.start, b) <= squared_reach || squared_distance(a.end, b) <= squared_reach;
+}
+
+Segment edge_of(const std::vector<PlanarPoint>& points, std::size_t e) {
+  return {points[e], points[(e + 1) % points.size()]};
+}
+
 class EdgeSweep {
  public:
   EdgeSweep(const std::vector<PlanarPoint>& points, double reach)
@@ -129,9 +166,7 @@ class EdgeSweep {
 
   void measure(std::size_t a, std::size_t b) {
     if (found_ || consecutive(a, b, points_.size())) return;
-    const Segment edge_a{points_[a], points_[(a + 1) % points_.size()]};
-    const Segment edge_b{points_[b], points_[(b + 1) % points_.size()]};
-    if (segment_distance(edge_a, edge_b) <= reach_) found_ = EdgePair{a, b};
+    if (within_reach(edge_of(points_, a), edge_of(points_, b), reach_)) found_ = EdgePair{a, b};
   }
 
   const std::vector<PlanarPoint>& points_;
@@ -153,9 +188,8 @@ std::vector<std::size_t> sweep_order(const std::vector<PlanarPoint>& points) {
 
 // Step 3 of the file comment: the vertex pairs within twice the reach, by a sweep in x
 // with a window ordered by y; for each, the edges at one vertex against those at the other.
-std::optional<EdgePair> nearby_vertices(const Polygon& polygon,
+std::optional<EdgePair> nearby_vertices(const std::vector<PlanarPoint>& points,
                                         const std::vector<std::size_t>& order, double reach) {
-  const std::vector<PlanarPoint>& points = polygon.vertices;
   const std::size_t n = points.size();
   const double window = 2.0 * reach;
   std::set<std::pair<double, std::size_t>> by_height;
@@ -172,7 +206,7 @@ std::optional<EdgePair> nearby_vertices(const Polygon& polygon,
       for (const std::size_t a : {(v + n - 1) % n, v}) {
         for (const std::size_t b : {(w + n - 1) % n, w}) {
           if (a == b || consecutive(a, b, n)) continue;
-          if (segment_distance(polygon_edge(polygon, a), polygon_edge(polygon, b)) <= reach) {
+          if (within_reach(edge_of(points, a), edge_of(points, b), reach)) {
             return EdgePair{a, b};
           }
         }
@@ -183,15 +217,14 @@ std::optional<EdgePair> nearby_vertices(const Polygon& polygon,
   return std::nullopt;
 }
 
-std::optional<EdgePair> nearby_edges(const Polygon& polygon, double reach) {
-  const std::vector<PlanarPoint>& points = polygon.vertices;
+std::optional<EdgePair> nearby_edges(const std::vector<PlanarPoint>& points, double reach) {
   const std::vector<std::size_t> order = sweep_order(points);
   if (auto found = EdgeSweep(points, reach).run(order)) return found;
   std::vector<PlanarPoint> turned(points.size());
   std::transform(points.begin(), points.end(), turned.begin(),
                  [](PlanarPoint p) { return PlanarPoint{p.y, p.x}; });
   if (auto found = EdgeSweep(turned, reach).run(sweep_order(turned))) return found;
-  return nearby_vertices(polygon, order, reach);
+  return nearby_vertices(points, order, reach);
 }
 
 EdgesMeet meeting(const Polygon& polygon, EdgePair edges, double reach) {
@@ -225,18 +258,29 @@ std::optional<PolygonError> polygon_error(const Polygon& polygon) {
     const double length = std::hypot(edge.end.x - edge.start.x, edge.end.y - edge.start.y);
     if (length <= reach) return ZeroLengthEdge{i, length, reach};
   }
+  // The remaining tests on coordinates scaled to the unit size (edges are longer than the
+  // reach, so the size is not zero), where squares neither overflow nor underflow.
+  std::vector<PlanarPoint> unit(n);
+  const PlanarPoint corner{
+      std::min_element(v.begin(), v.end(), [](PlanarPoint a, PlanarPoint b) { return a.x < b.x; })->x,
+      std::min_element(v.begin(), v.end(), [](PlanarPoint a, PlanarPoint b) { return a.y < b.y; })->y};
+  std::transform(v.begin(), v.end(), unit.begin(), [&](PlanarPoint p) {
+    return PlanarPoint{(p.x - corner.x) / size, (p.y - corner.y) / size};
+  });
+  constexpr double kSquaredReach = kOnBoundaryTolerance * kOnBoundaryTolerance;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t next = (i + 1) % n;
-    const Segment edge = polygon_edge(polygon, i);
-    const Segment next_edge = polygon_edge(polygon, next);
-    if (nearest_point_on_segment(next_edge, edge.start).distance <= reach ||
-        nearest_point_on_segment(edge, next_edge.end).distance <= reach) {
+    const Segment edge = edge_of(unit, i);
+    const Segment next_edge = edge_of(unit, next);
+    if (squared_distance(edge.start, next_edge) <= kSquaredReach ||
+        squared_distance(next_edge.end, edge) <= kSquaredReach) {
       const auto [first, second] = std::minmax(i, next);
-      return EdgesMeet{first, second, EdgeMeeting::fold_back,
-                       segment_distance(edge, next_edge), reach};
+      return EdgesMeet{first, second, EdgeMeeting::fold_back, 0.0, reach};
     }
   }
-  if (const auto edges = nearby_edges(polygon, reach)) return meeting(polygon, *edges, reach);
+  if (const auto edges = nearby_edges(unit, kOnBoundaryTolerance)) {
+    return meeting(polygon, *edges, reach);
+  }
   const double area = std::abs(signed_area(polygon));
   const double limit = kOnBoundaryTolerance * size * size;
   if (area <= limit) return ZeroArea{area, limit};
