@@ -20,6 +20,9 @@ namespace {
 // A witness holds equilibrium to 1e-9 mg (moments in units of the object's size), as the
 // two-finger liftoff forces do.
 constexpr double kResidual = 1e-9;
+// Grasps this close to n23 = 0 or n24 = 0 are skipped where two computations are compared:
+// a million times the boundary band, so neither rounding nor the bands decide them.
+constexpr double kBoundaryMargin = 1e-6;
 
 std::optional<PlacedObject> place(const ObjectDescription& object) {
   auto result = place_object(object);
@@ -186,8 +189,11 @@ TEST(FingerFeasibility, TwoFingersAgreeWithTheChart) {
     const TwoFingerAnalysis chart = analyze_two_fingers(*placed, 0, 1);
     if (const auto* grasp = std::get_if<TwoFingerGrasp>(&chart)) {
       const LiftabilityResult& r = grasp->result;
-      // Away from the chart's boundaries, where the two tolerances could disagree.
-      if (std::abs(r.n23) < 1e-6 || (r.n24 && std::abs(*r.n24) < 1e-6)) continue;
+      // Away from the chart's boundaries, where the chart's boundary band and the exact
+      // answer's zero band could decide differently.
+      if (std::abs(r.n23) < kBoundaryMargin || (r.n24 && std::abs(*r.n24) < kBoundaryMargin)) {
+        continue;
+      }
     }
     const Outcome outcome = outcome_of(chart);
     ++seen[outcome_index(outcome)];

@@ -99,19 +99,21 @@ TEST(PlaceObject, RestOnEdgeTurnsTheObject) {
   EXPECT_NEAR(object.fingers[1].normal_angle, kPi, kExact);
 }
 
-// Every refusal, naming what it refuses and the numbers that make it.
+// A polygon that polygon_error refuses is refused as a PolygonError.
 TEST(PlaceObjectError, RefusesABadPolygon) {
   ObjectDescription object = test::rectangle();
   object.polygon.vertices.resize(2);
   EXPECT_TRUE(std::holds_alternative<PolygonError>(error_of(object)));
 }
 
+// A centre of gravity given with NaN or infinity is refused.
 TEST(PlaceObjectError, RefusesANonFiniteCentreOfGravity) {
   ObjectDescription object = test::rectangle();
   object.centre_of_gravity = PlanarPoint{NAN, 1.0};
   EXPECT_TRUE(std::holds_alternative<CentreOfGravityNotFinite>(error_of(object)));
 }
 
+// rest_on_edge must name an edge of the polygon; the sentence says how many there are.
 TEST(PlaceObjectError, RefusesARestEdgeItDoesNotHave) {
   ObjectDescription object = test::rectangle();
   object.rest_on_edge = 4;
@@ -148,6 +150,7 @@ TEST(PlaceObjectError, RefusesAWeightOutsideTheSupport) {
   }
 }
 
+// One finger cannot squeeze, and more than kMaxFingers are refused, naming the limit.
 TEST(PlaceObjectError, RefusesTooFewOrTooManyFingers) {
   ObjectDescription object = test::rectangle();
   object.fingers.resize(1);
@@ -158,12 +161,14 @@ TEST(PlaceObjectError, RefusesTooFewOrTooManyFingers) {
   EXPECT_EQ(describe(error), "an object takes 2 to 8 fingers, not 9");
 }
 
+// A finger on an edge the polygon does not have is refused, naming the finger.
 TEST(PlaceObjectError, RefusesAFingerOnAnEdgeItDoesNotHave) {
   ObjectDescription object = test::rectangle();
   object.fingers[1].where = EdgePosition{9, 0.5};
   EXPECT_TRUE(finger_problem<FingerEdgeOutOfRange>(error_of(object), 1));
 }
 
+// `at` must lie strictly inside (0, 1): the ends are vertices, and NaN is no position.
 TEST(PlaceObjectError, RefusesAFingerNotStrictlyInsideItsEdge) {
   for (const double at : {0.0, 1.0, -0.2, 1.5, double{NAN}}) {
     ObjectDescription object = test::rectangle();
@@ -172,6 +177,7 @@ TEST(PlaceObjectError, RefusesAFingerNotStrictlyInsideItsEdge) {
   }
 }
 
+// A finger's point or normal with NaN or infinity is refused, naming the finger.
 TEST(PlaceObjectError, RefusesANonFiniteFinger) {
   ObjectDescription object = test::rectangle();
   object.fingers[0].where = PlanarPoint{INFINITY, 1.0};

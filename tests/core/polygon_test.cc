@@ -116,7 +116,7 @@ TEST(Polygon, NearestBoundaryPoint) {
   EXPECT_NEAR(nearest.where.distance, 0.5, kExact);
 }
 
-// Each refusal, with the numbers that make it.
+// Fewer than three vertices enclose nothing; the count is in the error.
 TEST(PolygonError, RefusesFewerThanThreeVertices) {
   const auto error = polygon_error({{{0, 0}, {1, 0}}});
   ASSERT_TRUE(is<TooFewVertices>(error));
@@ -124,6 +124,7 @@ TEST(PolygonError, RefusesFewerThanThreeVertices) {
   EXPECT_EQ(describe(*error), "a polygon needs at least 3 vertices, not 2");
 }
 
+// NaN or infinity in a coordinate is refused, naming the vertex.
 TEST(PolygonError, RefusesANonFiniteCoordinate) {
   const auto error = polygon_error({{{0, 0}, {1, 0}, {1, NAN}, {0, 1}}});
   ASSERT_TRUE(is<NonFiniteVertex>(error));
@@ -131,6 +132,7 @@ TEST(PolygonError, RefusesANonFiniteCoordinate) {
   EXPECT_TRUE(is<NonFiniteVertex>(polygon_error({{{0, 0}, {INFINITY, 0}, {0, 1}}})));
 }
 
+// A repeated vertex, or one within the reach of the next, leaves an edge without length.
 TEST(PolygonError, RefusesAZeroLengthEdge) {
   const auto error = polygon_error({{{0, 0}, {1, 0}, {1, 0}, {0, 1}}});
   ASSERT_TRUE(is<ZeroLengthEdge>(error));
