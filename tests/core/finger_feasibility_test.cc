@@ -24,12 +24,6 @@ constexpr double kResidual = 1e-9;
 // a million times the boundary band, so neither rounding nor the bands decide them.
 constexpr double kBoundaryMargin = 1e-6;
 
-std::optional<PlacedObject> place(const ObjectDescription& object) {
-  auto result = place_object(object);
-  if (std::holds_alternative<ObjectError>(result)) return std::nullopt;
-  return std::get<PlacedObject>(std::move(result));
-}
-
 // A contact's wrench about the origin, moment in units of `size`, written out here
 // independently of the core's wrench matrix.
 Eigen::Vector3d wrench_of(PlanarPoint at, double angle, double size) {
@@ -140,7 +134,7 @@ TEST(FingerFeasibility, AgreesWithADenseSearchOnThreeFingers) {
     const std::size_t n = std::uniform_int_distribution<std::size_t>(8, 16)(random);
     const ObjectDescription object{"random", test::random_resting_polygon(random, n), {}, {},
                                    test::random_fingers(random, n, 3)};
-    const auto placed = place(object);
+    const auto placed = test::place(object);
     if (!placed) continue;
     const Wrenches w = wrenches_of(*placed);
     const FingerFeasibility exact = finger_feasibility(*placed);
@@ -184,7 +178,7 @@ TEST(FingerFeasibility, TwoFingersAgreeWithTheChart) {
     const std::size_t n = std::uniform_int_distribution<std::size_t>(8, 30)(random);
     const ObjectDescription object{"random", test::random_resting_polygon(random, n), {}, {},
                                    test::random_fingers(random, n, 2)};
-    const auto placed = place(object);
+    const auto placed = test::place(object);
     if (!placed) continue;
     const TwoFingerAnalysis chart = analyze_two_fingers(*placed, 0, 1);
     if (const auto* grasp = std::get_if<TwoFingerGrasp>(&chart)) {
@@ -217,7 +211,7 @@ TEST(PaperRule, ABreakingPairMeansTheGraspCanBreak) {
     const std::size_t fingers = std::uniform_int_distribution<std::size_t>(3, 5)(random);
     const ObjectDescription object{"random", test::random_resting_polygon(random, n), {}, {},
                                    test::random_fingers(random, n, fingers)};
-    const auto placed = place(object);
+    const auto placed = test::place(object);
     if (!placed) continue;
     const MultiFingerAnalysis analysis = analyze_fingers(*placed);
     EXPECT_EQ(analysis.rule.pairs.size(), fingers * (fingers - 1) / 2);
@@ -238,7 +232,7 @@ TEST(PaperRule, CanClaimLiftingClearWhereNoForcesDoIt) {
   block.fingers = {{EdgePosition{1, 0.75}, "right"},
                    {EdgePosition{3, 0.75}, "left"},
                    {EdgePosition{3, 0.1}, "high left"}};
-  const MultiFingerAnalysis analysis = analyze_fingers(*place(block));
+  const MultiFingerAnalysis analysis = analyze_fingers(*test::place(block));
   ASSERT_EQ(analysis.rule.pairs.size(), 3U);
   EXPECT_EQ(outcome_of(analysis.rule.pairs[0].analysis), Outcome::break4);
   EXPECT_EQ(outcome_of(analysis.rule.pairs[1].analysis), Outcome::break3);

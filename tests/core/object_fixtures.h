@@ -4,7 +4,9 @@
 // objects here so that they can become samples.
 
 #include <cmath>
+#include <optional>
 #include <random>
+#include <variant>
 #include <vector>
 
 #include "core/random_polygons.h"
@@ -65,6 +67,14 @@ inline ObjectDescription paper_p2() {
           std::nullopt,
           {{EdgePosition{2, u}, "finger 1", std::nullopt},
            {EdgePosition{5, 0.5}, "finger 2", std::nullopt}}};
+}
+
+// The placed object, or nothing where place_object refuses it (random objects that
+// would tip, say).
+inline std::optional<PlacedObject> place(const ObjectDescription& object) {
+  auto result = place_object(object);
+  if (std::holds_alternative<ObjectError>(result)) return std::nullopt;
+  return std::get<PlacedObject>(std::move(result));
 }
 
 // Fingers on random edges other than the resting one (the last edge of

@@ -27,14 +27,8 @@ constexpr double kPaperDigits = 1e-6;
 // random grasps below keep away from boundaries by far more (see near_a_boundary).
 constexpr double kAgreement = 1e-9;
 
-std::optional<PlacedObject> place(const ObjectDescription& object) {
-  auto result = place_object(object);
-  if (std::holds_alternative<ObjectError>(result)) return std::nullopt;
-  return std::get<PlacedObject>(std::move(result));
-}
-
 TwoFingerGrasp grasp_of(const ObjectDescription& object) {
-  const auto placed = place(object);
+  const auto placed = test::place(object);
   if (!placed) {
     ADD_FAILURE() << describe(std::get<ObjectError>(place_object(object)));
     return {};
@@ -114,7 +108,7 @@ TEST(TwoFingerGrasp, PaperExample17AsAnObject) {
 TEST(TwoFingerGrasp, FingersThatDoNotOpposeSlide) {
   ObjectDescription block = test::rectangle();
   block.fingers = {{EdgePosition{1, 0.3}, "a"}, {EdgePosition{1, 0.6}}, {EdgePosition{2, 0.5}}};
-  const PlacedObject object = *place(block);
+  const PlacedObject object = *test::place(block);
   const TwoFingerAnalysis same_side = analyze_two_fingers(object, 0, 1);
   ASSERT_TRUE(std::holds_alternative<FingersDoNotOppose>(same_side));
   EXPECT_EQ(outcome_of(same_side), Outcome::slide);
@@ -148,7 +142,7 @@ struct RandomObjects {
       const std::size_t n = std::uniform_int_distribution<std::size_t>(8, 40)(random);
       ObjectDescription object{"random", test::random_resting_polygon(random, n), {}, {},
                                test::random_fingers(random, n, 2)};
-      const auto placed = place(object);
+      const auto placed = test::place(object);
       if (!placed) continue;
       const TwoFingerAnalysis analysis = analyze_two_fingers(*placed, 0, 1);
       const auto* grasp = std::get_if<TwoFingerGrasp>(&analysis);
@@ -240,7 +234,7 @@ TEST(TwoFingerGrasp, LiftoffForcesHoldEquilibrium) {
   for (int i = 0; i < 2000; ++i) {
     const auto [object, grasp] = objects.next();
     if (!grasp.result.c2_star || *grasp.result.c2_star > 1e3) continue;
-    const PlacedObject placed = *place(object);
+    const PlacedObject placed = *test::place(object);
     const double size = bounding_size(placed.polygon);
     const double c2 = *grasp.result.c2_star;
     const double rho = *grasp.configuration.tg_ratio;
