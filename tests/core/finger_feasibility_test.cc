@@ -169,6 +169,31 @@ TEST(FingerFeasibility, AgreesWithADenseSearchOnThreeFingers) {
   EXPECT_GT(neither, 20);
 }
 
+// A pure squeeze (W d = 0, d >= 0) can press a contact harder without end: on a 4 by 2
+// block, two fingers pushing up at 60 degrees from either side hold the weight alone (every
+// vertex solution has c3 = c4 = 0), and a third pushing straight down at the top-right
+// corner, over contact 4, with contact 4 pushing back, is such a squeeze. So contact 3 can
+// break (c3 = 0, c4 > 0) only along the ray, and the witness adds it until c4 = mg.
+TEST(FingerFeasibility, APureSqueezeCanPressAContact) {
+  const ObjectDescription block{"block",
+                                {{{0, 0}, {4, 0}, {4, 2}, {0, 2}}},
+                                PlanarPoint{2, 1},
+                                {},
+                                {{PlanarPoint{4, 2}, "down", -kHalfPi},
+                                 {PlanarPoint{0, 1}, "left", kPi / 3},
+                                 {PlanarPoint{4, 1}, "right", 2 * kPi / 3}}};
+  const PlacedObject object = *test::place(block);
+  const FingerFeasibility exact = finger_feasibility(object);
+  ASSERT_TRUE(exact.can_lift_clear);
+  ASSERT_TRUE(exact.can_break3);
+  EXPECT_FALSE(exact.can_break4);
+  EXPECT_NEAR(exact.can_break3->contact_4, 1.0, kResidual);
+  EXPECT_NEAR(exact.can_break3->finger_forces[0], 1.0, kResidual);
+  const double up = 1.0 / (2 * std::sin(kPi / 3));  // each side finger's share of mg
+  EXPECT_NEAR(exact.can_break3->finger_forces[1], up, kResidual);
+  expect_equilibrium(wrenches_of(object), *exact.can_break3);
+}
+
 // With two fingers the exact answers are the chart's: break3 can break 3, break4 can
 // break 4, and nothing else can break either (slide and jam).
 TEST(FingerFeasibility, TwoFingersAgreeWithTheChart) {
