@@ -50,9 +50,15 @@ iglic_layer_guard(iglic_render_guard render nlohmann cli11)
 add_library(iglic_core STATIC
   src/core/angles.cc
   src/core/chart_geometry.cc
+  src/core/contact_warnings.cc
+  src/core/finger_feasibility.cc
   src/core/liftability.cc
   src/core/number_format.cc
+  src/core/object.cc
   src/core/outcome.cc
+  src/core/polygon.cc
+  src/core/simple_polygon.cc
+  src/core/two_finger_grasp.cc
   src/core/wrench.cc
 )
 target_include_directories(iglic_core PUBLIC src/core/include)
