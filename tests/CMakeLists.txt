@@ -79,6 +79,10 @@ add_test(NAME includes_use_include_roots
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_includes.cmake)
 
 # Output bytes are deliberate: every recorded run must hash as tests/golden/outputs.sha256.
-add_test(NAME golden_outputs
-  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-golden.sh $<TARGET_FILE:iglic>)
-set_tests_properties(golden_outputs PROPERTIES TIMEOUT 600)
+# Not in the sanitizer build: scripts/test.sh checks that its binary gives the Release
+# binary's bytes on the same runs (scripts/check-build-determinism.sh).
+if(NOT IGLIC_SANITIZE)
+  add_test(NAME golden_outputs
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-golden.sh $<TARGET_FILE:iglic>)
+  set_tests_properties(golden_outputs PROPERTIES TIMEOUT 600)
+endif()

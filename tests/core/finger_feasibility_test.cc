@@ -93,9 +93,14 @@ DenseSearch dense_search(const Wrenches& w, std::size_t steps) {
   // the other support at zero: returns (s, c).
   const auto solve = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& support) {
     const Eigen::Vector3d fingers = a(0) * w.fingers[0] + a(1) * w.fingers[1] + a(2) * w.fingers[2];
-    Eigen::Matrix2d m;
-    m << fingers(1), support(1), fingers(2), support(2);
-    return Eigen::Vector2d(m.fullPivLu().solve(Eigen::Vector2d(-w.weight(1), -w.weight(2))));
+    // Cramer's rule on the 2 by 2 system: cheap enough for millions of steps in a Debug
+    // build, where a general Eigen solve is not. A singular system has no solution here.
+    const double determinant = fingers(1) * support(2) - support(1) * fingers(2);
+    if (determinant == 0.0) return Eigen::Vector2d(-1.0, -1.0);
+    const double b1 = -w.weight(1);
+    const double b2 = -w.weight(2);
+    return Eigen::Vector2d((b1 * support(2) - support(1) * b2) / determinant,
+                           (fingers(1) * b2 - b1 * fingers(2)) / determinant);
   };
   std::optional<double> previous_c3;
   for (std::size_t k = 0; k <= steps; ++k) {
