@@ -38,6 +38,7 @@ iglic_add_test(io_tests
           io/grasp_reader_test.cc
           io/result_writer_test.cc
           io/streams_test.cc
+          io/text_quote_test.cc
   # nlohmann-json reads the writers' output back, independently of iglic's own readers.
   LINKS iglic_io iglic_io_guard iglic_test_support nlohmann_json::nlohmann_json)
 iglic_add_test(render_tests

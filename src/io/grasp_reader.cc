@@ -563,14 +563,14 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
     }
     invalid_message_.append("invalid JSON: ");
     // The text quotes the input it stopped at, which need not be valid UTF-8.
-    constexpr std::string_view kHex = "0123456789abcdef";
     const bool valid = is_valid_utf8(text);
     for (const char c : text) {
       const auto byte = static_cast<unsigned char>(c);
       if (valid || byte < 0x80) {
         invalid_message_ += c;
       } else {
-        invalid_message_.append("\\x").append(1, kHex[byte >> 4]).append(1, kHex[byte & 0xF]);
+        invalid_message_.append("\\x");
+        append_hex_digits(invalid_message_, byte);
       }
     }
     return false;

@@ -3,6 +3,7 @@
 #include "iglic/io/explain.h"
 #include "iglic/core/number_format.h"
 #include "iglic/io/number_text.h"
+#include "iglic/io/text_quote.h"
 
 namespace iglic::io {
 namespace {
@@ -44,10 +45,8 @@ void append_json_string(std::string& out, std::string_view text) {
       case '\t': out += "\\t"; break;
       default:
         if (byte < 0x20) {
-          constexpr std::string_view kHex = "0123456789abcdef";
           out += "\\u00";
-          out += kHex[byte >> 4];
-          out += kHex[byte & 0xF];
+          append_hex_digits(out, byte);
         } else {
           out += c;
         }

@@ -58,10 +58,8 @@ std::string quote_for_message(std::string_view text, std::size_t longest) {
   for (const char c : text) {
     const auto byte = static_cast<unsigned char>(c);
     if (byte < 0x20 || byte == 0x7F || (byte >= 0x80 && !keep_non_ascii)) {
-      constexpr std::string_view kHex = "0123456789abcdef";
       quoted += "\\x";
-      quoted += kHex[byte >> 4];
-      quoted += kHex[byte & 0xF];
+      append_hex_digits(quoted, byte);
     } else if (c == '"' || c == '\\') {
       quoted += '\\';
       quoted += c;
@@ -71,6 +69,12 @@ std::string quote_for_message(std::string_view text, std::size_t longest) {
   }
   quoted += cut ? "\"..." : "\"";
   return quoted;
+}
+
+void append_hex_digits(std::string& out, unsigned char byte) {
+  constexpr std::string_view kHex = "0123456789abcdef";
+  out += kHex[byte >> 4];
+  out += kHex[byte & 0xF];
 }
 
 }  // namespace iglic::io

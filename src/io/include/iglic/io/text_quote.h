@@ -15,4 +15,8 @@ bool is_valid_utf8(std::string_view text);
 /// text that is not valid UTF-8) every non-ASCII byte written as \xNN.
 std::string quote_for_message(std::string_view text, std::size_t longest = 40);
 
+/// Appends the two lowercase hexadecimal digits of `byte` ("1f" for 0x1F), the tail of the
+/// escapes \xNN in messages and \u00NN in JSON strings.
+void append_hex_digits(std::string& out, unsigned char byte);
+
 }  // namespace iglic::io

@@ -1,0 +1,33 @@
+#include "iglic/io/text_quote.h"
+
+#include <gtest/gtest.h>
+
+namespace iglic::io {
+namespace {
+
+// A byte's escape digits are two lowercase hexadecimal digits, leading zero kept.
+TEST(AppendHexDigits, WritesTwoLowercaseDigits) {
+  std::string out = "\\x";
+  append_hex_digits(out, 0x0A);
+  append_hex_digits(out, 0xFF);
+  append_hex_digits(out, 0x00);
+  EXPECT_EQ(out, "\\x0aff00");
+}
+
+// Control characters, and non-ASCII bytes of text that is not UTF-8, print as \xNN, so a
+// quoted text stays one readable line.
+TEST(QuoteForMessage, EscapesControlCharactersAndInvalidUtf8) {
+  EXPECT_EQ(quote_for_message("a\nb\x7F"), "\"a\\x0ab\\x7f\"");
+  EXPECT_EQ(quote_for_message("\xC3\xA9t\xC3\xA9"), "\"\xC3\xA9t\xC3\xA9\"");
+  EXPECT_EQ(quote_for_message("\xFF\xC3\xA9"), "\"\\xff\\xc3\\xa9\"");
+  EXPECT_EQ(quote_for_message("say \"hi\""), "\"say \\\"hi\\\"\"");
+}
+
+// A long text is cut to the limit on a whole character, and says so with "...".
+TEST(QuoteForMessage, CutsLongTextOnAWholeCharacter) {
+  EXPECT_EQ(quote_for_message("abcdef", 4), "\"abcd\"...");
+  EXPECT_EQ(quote_for_message("ab\xC3\xA9z", 3), "\"ab\"...");
+}
+
+}  // namespace
+}  // namespace iglic::io
