@@ -71,6 +71,7 @@ add_library(iglic_io STATIC
   src/io/explain.cc
   src/io/grasp_reader.cc
   src/io/number_text.cc
+  src/io/record_fields.cc
   src/io/result_writer.cc
   src/io/streams.cc
   src/io/text_quote.cc

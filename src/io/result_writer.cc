@@ -1,25 +1,23 @@
 #include "iglic/io/result_writer.h"
 
+#include <algorithm>
+#include <array>
+
 #include "iglic/io/explain.h"
 #include "iglic/core/number_format.h"
 #include "iglic/io/number_text.h"
+#include "iglic/io/record_fields.h"
 #include "iglic/io/text_quote.h"
 
 namespace iglic::io {
 namespace {
 
-void append_optional_number(std::string& out, const std::optional<double>& value,
-                            std::string_view unknown) {
-  if (value) {
-    append_number(out, *value);
-  } else {
-    out.append(unknown);
-  }
-}
-
 // RFC 4180: a cell with a comma, quote or line break goes in quotes, quotes doubled.
 void append_csv_text(std::string& out, std::string_view text) {
-  if (text.find_first_of(",\"\r\n") == std::string_view::npos) {
+  // Not find_first_of, which calls memchr once per character: the outcome of every row
+  // passes here.
+  const auto needs_quotes = [](char c) { return c == ',' || c == '"' || c == '\r' || c == '\n'; };
+  if (std::none_of(text.begin(), text.end(), needs_quotes)) {
     out.append(text);
     return;
   }
@@ -55,8 +53,45 @@ void append_json_string(std::string& out, std::string_view text) {
   out += '"';
 }
 
-constexpr std::string_view kCsvHeader =
-    "name,psi1,psi2,ratio,tg_ratio,outcome,n21,n23,n24,c2_star,c1_star";
+// The values of a row, field by field: value(index) for the field kRecordFields[index],
+// index being a std::integral_constant (see for_each_record_field).
+struct HeaderRow {
+  FieldValue value(auto index) const { return FieldValue::of_text(kRecordFields[index].name); }
+};
+
+struct ResultRow {
+  const GraspInput& input;
+  const LiftabilityResult& result;
+  FieldValue value(auto index) const {
+    constexpr auto value_of = kRecordFields[index].value;
+    return value_of(input, result);
+  }
+};
+
+struct ErrorRow {
+  const RecordError& error;
+  FieldValue value(auto index) const {
+    constexpr auto value_of = kRecordFields[index].error_row_value;
+    return value_of(error);
+  }
+};
+
+// A CSV cell: an unknown value is an empty cell.
+void append_csv_value(std::string& out, const FieldValue& value) {
+  switch (value.kind) {
+    case FieldValue::Kind::unknown: break;
+    case FieldValue::Kind::number: append_number(out, value.number); break;
+    case FieldValue::Kind::text: append_csv_text(out, value.text); break;
+  }
+}
+
+// The row's cells, separated by commas.
+void append_csv_cells(std::string& out, const auto& row) {
+  for_each_record_field([&](auto index) {
+    if (index > 0) out += ',';
+    append_csv_value(out, row.value(index));
+  });
+}
 
 class CsvWriter : public ResultWriter {
  public:
@@ -64,34 +99,14 @@ class CsvWriter : public ResultWriter {
 
   void begin() override {
     std::string& out = sink_.buffer();
-    out.append(kCsvHeader);
-    if (error_column_) out.append(",error");
+    append_csv_cells(out, HeaderRow{});
+    if (error_column_) out.append(",").append(kErrorField);
     out += '\n';
   }
 
   void write(const GraspInput& input, const LiftabilityResult& result) override {
     std::string& out = sink_.buffer();
-    if (input.name) append_csv_text(out, *input.name);
-    out += ',';
-    append_number(out, result.psi1);
-    out += ',';
-    append_number(out, result.psi2);
-    out += ',';
-    append_number(out, input.grasp.ratio);
-    out += ',';
-    append_optional_number(out, input.grasp.tg_ratio, "");
-    out += ',';
-    out.append(outcome_name(result.outcome));
-    out += ',';
-    append_optional_number(out, result.n21, "");
-    out += ',';
-    append_number(out, result.n23);
-    out += ',';
-    append_optional_number(out, result.n24, "");
-    out += ',';
-    append_optional_number(out, result.c2_star, "");
-    out += ',';
-    append_optional_number(out, result.c1_star, "");
+    append_csv_cells(out, ResultRow{input, result});
     if (error_column_) out += ',';
     out += '\n';
     sink_.maybe_flush();
@@ -99,8 +114,7 @@ class CsvWriter : public ResultWriter {
 
   void write_error(const RecordError& error) override {
     std::string& out = sink_.buffer();
-    if (error.name) append_csv_text(out, *error.name);
-    out.append(",,,,,error,,,,,");
+    append_csv_cells(out, ErrorRow{error});
     if (error_column_) {
       out += ',';
       append_csv_text(out, error.message);
@@ -114,48 +128,48 @@ class CsvWriter : public ResultWriter {
   bool error_column_;
 };
 
+// A JSON value: an unknown one is null.
+void append_json_value(std::string& out, const FieldValue& value) {
+  switch (value.kind) {
+    case FieldValue::Kind::unknown: out.append("null"); break;
+    case FieldValue::Kind::number: append_number(out, value.number); break;
+    case FieldValue::Kind::text: append_json_string(out, value.text); break;
+  }
+}
+
+// `{"name":` for the first field, `,"psi1":` for the others: how each field's key opens
+// its part of a JSON record, made at compile time so that it is one append per field.
+template <std::size_t index>
+constexpr auto kJsonKey = [] {
+  constexpr std::string_view name = kRecordFields[index].name;
+  std::array<char, name.size() + 4> text{};
+  text[0] = index == 0 ? '{' : ',';
+  text[1] = '"';
+  std::copy(name.begin(), name.end(), text.begin() + 2);
+  text[name.size() + 2] = '"';
+  text[name.size() + 3] = ':';
+  return text;
+}();
+
+// The row as a JSON object, still open: a key per field.
+void append_json_fields(std::string& out, const auto& row) {
+  for_each_record_field([&](auto index) {
+    constexpr auto& key = kJsonKey<index>;
+    out.append(key.data(), key.size());
+    append_json_value(out, row.value(index));
+  });
+}
+
 // One JSON object per record, for JSON Lines and, with separators, the JSON document.
 void append_json_record(std::string& out, const GraspInput& input,
                         const LiftabilityResult& result) {
-  out.append("{\"name\":");
-  if (input.name) {
-    append_json_string(out, *input.name);
-  } else {
-    out.append("null");
-  }
-  out.append(",\"psi1\":");
-  append_number(out, result.psi1);
-  out.append(",\"psi2\":");
-  append_number(out, result.psi2);
-  out.append(",\"ratio\":");
-  append_number(out, input.grasp.ratio);
-  out.append(",\"tg_ratio\":");
-  append_optional_number(out, input.grasp.tg_ratio, "null");
-  out.append(",\"outcome\":\"");
-  out.append(outcome_name(result.outcome));
-  out.append("\",\"n21\":");
-  append_optional_number(out, result.n21, "null");
-  out.append(",\"n23\":");
-  append_number(out, result.n23);
-  out.append(",\"n24\":");
-  append_optional_number(out, result.n24, "null");
-  out.append(",\"c2_star\":");
-  append_optional_number(out, result.c2_star, "null");
-  out.append(",\"c1_star\":");
-  append_optional_number(out, result.c1_star, "null");
+  append_json_fields(out, ResultRow{input, result});
   out += '}';
 }
 
 void append_json_error(std::string& out, const RecordError& error) {
-  out.append("{\"name\":");
-  if (error.name) {
-    append_json_string(out, *error.name);
-  } else {
-    out.append("null");
-  }
-  out.append(
-      ",\"psi1\":null,\"psi2\":null,\"ratio\":null,\"tg_ratio\":null,\"outcome\":\"error\","
-      "\"n21\":null,\"n23\":null,\"n24\":null,\"c2_star\":null,\"c1_star\":null,\"error\":");
+  append_json_fields(out, ErrorRow{error});
+  out.append(",\"").append(kErrorField).append("\":");
   append_json_string(out, error.message);
   out += '}';
 }

@@ -1,10 +1,8 @@
 #pragma once
 // Writers for classification results: CSV, JSON Lines, a JSON document and explained text.
-// Every format carries the same fields in the same order:
-//   name, psi1, psi2, ratio, tg_ratio, outcome, n21, n23, n24, c2_star, c1_star
-// (and `error` for records that could not be read, with --keep-going). Unknown values
-// are empty CSV cells or JSON nulls; numbers are the shortest text that reads back to the
-// same double.
+// CSV and JSON carry the fields of iglic/io/record_fields.h, in its order (and `error` for
+// records that could not be read, with --keep-going). Unknown values are empty CSV cells
+// or JSON nulls; numbers are the shortest text that reads back to the same double.
 
 #include <memory>
 #include <optional>
