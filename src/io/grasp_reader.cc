@@ -13,38 +13,16 @@
 
 #include "iglic/core/number_format.h"
 #include "iglic/io/number_text.h"
+#include "iglic/io/record_fields.h"
 #include "iglic/io/text_quote.h"
 
 namespace iglic::io {
 namespace {
 
-// The columns and keys of a grasp record, in the order classify writes them.
-enum class Field { name, psi1, psi2, ratio, tg_ratio };
-constexpr std::array<std::pair<std::string_view, Field>, 5> kFields = {{
-    {"name", Field::name},
-    {"psi1", Field::psi1},
-    {"psi2", Field::psi2},
-    {"ratio", Field::ratio},
-    {"tg_ratio", Field::tg_ratio},
-}};
-
-// Columns and keys that classify writes besides the grasp's own. Reading classify's output
-// back (to plot it, say) ignores them without a warning.
-constexpr std::array<std::string_view, 7> kResultFields = {
-    "outcome", "n21", "n23", "n24", "c2_star", "c1_star", "error"};
-
-std::optional<Field> field_named(std::string_view name) {
-  for (const auto& [field_name, field] : kFields) {
-    if (field_name == name) return field;
-  }
-  return std::nullopt;
-}
-
-bool is_result_field(std::string_view name) {
-  for (const std::string_view result_field : kResultFields) {
-    if (result_field == name) return true;
-  }
-  return false;
+// The field named `name` if the readers take it, else null.
+const RecordField* input_field_named(std::string_view name) {
+  const RecordField* field = record_field_named(name);
+  return field != nullptr && field->input != FieldInput::none ? field : nullptr;
 }
 
 // Accumulates one record's fields, whichever format they come from, and checks them as a
@@ -62,53 +40,53 @@ class RecordBuilder {
   void fail(std::string message) {
     if (error_.empty()) error_ = std::move(message);
   }
-  void set_name(std::string_view name) { input_.name.emplace(name); }
 
-  // Stores a field given as text (a CSV cell or a JSON string); where() names it.
+  // Stores the value of a text field.
+  void store_text(const RecordField& field, std::string_view text) {
+    field.store_text(input_, text);
+    present_[field_index(field)] = true;
+  }
+
+  // Stores an angle or number field given as text (a CSV cell or a JSON string), parsed as
+  // the field's type says; where() names it.
   template <class Where>
-  void set_text(Field field, std::string_view text, const Where& where) {
-    const bool angle = field == Field::psi1 || field == Field::psi2;
+  void parse_and_store(const RecordField& field, std::string_view text, const Where& where) {
+    const bool angle = field.type == FieldType::angle;
     const ParsedNumber parsed = angle ? parse_angle(text) : parse_number(text);
     if (parsed.error != NumberTextError::none) {
       fail(where() + ": " + describe_number_error(text, parsed.error, angle));
       return;
     }
-    set_number(field, parsed.value, text, where);
+    store_number(field, parsed.value, text, where);
   }
 
-  // Stores a numeric field; `text` is how it was written, for messages.
+  // Stores an angle or number field; `text` is how it was written, for messages.
   template <class Where>
-  void set_number(Field field, double value, std::string_view text, const Where& where) {
+  void store_number(const RecordField& field, double value, std::string_view text,
+                    const Where& where) {
     if (!std::isfinite(value)) {
       fail(where() + ": " + describe_number_error(text, NumberTextError::out_of_range, false));
       return;
     }
-    switch (field) {
-      case Field::psi1: input_.grasp.psi1 = value; break;
-      case Field::psi2: input_.grasp.psi2 = value; break;
-      case Field::ratio: input_.grasp.ratio = value; break;
-      case Field::tg_ratio: input_.grasp.tg_ratio = value; break;
-      case Field::name: break;
-    }
-    present_[static_cast<std::size_t>(field)] = true;
+    field.store_number(input_, value);
+    present_[field_index(field)] = true;
   }
 
   // The finished record, or null after which error() tells why. record_place() names the
   // record (for a missing field), field_place(field) a field (for a value the model refuses).
   template <class RecordPlace, class FieldPlace>
   const GraspInput* finish(const RecordPlace& record_place, const FieldPlace& field_place) {
-    for (const Field required : {Field::psi1, Field::psi2, Field::ratio}) {
-      if (!failed() && !present_[static_cast<std::size_t>(required)]) {
-        fail(record_place() + ": missing " +
-             std::string(kFields[static_cast<std::size_t>(required)].first));
+    for (const RecordField& field : kRecordFields) {
+      if (!failed() && field.input == FieldInput::required && !present_[field_index(field)]) {
+        fail(record_place() + ": missing " + std::string(field.name));
       }
     }
     if (!failed()) {
       if (const auto invalid = grasp_configuration_error(input_.grasp)) {
-        const Field field = *field_named(grasp_field_name(invalid->field));
         std::string value;
         append_number(value, grasp_field_value(input_.grasp, invalid->field));
-        fail(field_place(field) + ": " + value + " " + std::string(invalid->requirement));
+        fail(field_place(*record_field_named(grasp_field_name(invalid->field))) + ": " + value +
+             " " + std::string(invalid->requirement));
       }
     }
     return failed() ? nullptr : &input_;
@@ -118,7 +96,7 @@ class RecordBuilder {
 
  private:
   GraspInput input_{};
-  std::array<bool, kFields.size()> present_{};
+  std::array<bool, kRecordFields.size()> present_{};
   std::string error_{};
 };
 
@@ -224,9 +202,9 @@ ReadOutcome read_csv(LineReader& reader, std::string_view source_name,
   }
   if (status == LineReader::Status::end) {
     return {ReadOutcome::Kind::invalid,
-            std::string(source_name) +
-                ": empty input: expected a header row naming the columns psi1, psi2, ratio "
-                "(and optionally tg_ratio, name)"};
+            std::string(source_name) + ": empty input: expected a header row naming the columns " +
+                join_for_message(required_field_names()) + " (and optionally " +
+                join_for_message(optional_field_names()) + ")"};
   }
   if (status != LineReader::Status::line) return read_failure(status);
   const std::string header_place = place(source_name, reader.line_number());
@@ -237,23 +215,23 @@ ReadOutcome read_csv(LineReader& reader, std::string_view source_name,
                                 : ": header row has an unterminated quote")};
   }
   constexpr std::size_t kIgnored = static_cast<std::size_t>(-1);
-  std::vector<std::size_t> column_field(cells.size(), kIgnored);
-  std::array<std::size_t, kFields.size()> field_column;
+  std::vector<const RecordField*> column_field(cells.size(), nullptr);
+  std::array<std::size_t, kRecordFields.size()> field_column;
   field_column.fill(kIgnored);
   std::vector<std::string> column_names;
   for (std::size_t column = 0; column < cells.size(); ++column) {
     const std::string_view name = trim_cell(cells[column]);
     column_names.emplace_back(name);
-    const std::optional<Field> field = field_named(name);
-    if (!field) {
-      if (!is_result_field(name)) {
+    const RecordField* field = input_field_named(name);
+    if (field == nullptr) {
+      if (!is_output_field(name)) {
         visitor.on_warning(header_place + ": ignoring unknown column " +
-                           quote_for_message(name) +
-                           " (known: name, psi1, psi2, ratio, tg_ratio)");
+                           quote_for_message(name) + " (known: " +
+                           join_for_message(input_field_names()) + ")");
       }
       continue;
     }
-    const auto index = static_cast<std::size_t>(*field);
+    const std::size_t index = field_index(*field);
     if (field_column[index] != kIgnored) {
       return {ReadOutcome::Kind::invalid,
               header_place + ": column " + std::string(name) + " appears twice (columns " +
@@ -261,14 +239,14 @@ ReadOutcome read_csv(LineReader& reader, std::string_view source_name,
                   std::to_string(column + 1) + ")"};
     }
     field_column[index] = column;
-    column_field[column] = index;
+    column_field[column] = field;
   }
-  for (const Field required : {Field::psi1, Field::psi2, Field::ratio}) {
-    if (field_column[static_cast<std::size_t>(required)] == kIgnored) {
+  for (const std::string_view required : required_field_names()) {
+    if (field_column[field_index(*record_field_named(required))] == kIgnored) {
       return {ReadOutcome::Kind::invalid,
-              header_place + ": header lacks the column " +
-                  std::string(kFields[static_cast<std::size_t>(required)].first) +
-                  " (required: psi1, psi2, ratio; optional: tg_ratio, name)"};
+              header_place + ": header lacks the column " + std::string(required) +
+                  " (required: " + join_for_message(required_field_names()) + "; optional: " +
+                  join_for_message(optional_field_names()) + ")"};
     }
   }
 
@@ -311,31 +289,26 @@ ReadOutcome read_csv(LineReader& reader, std::string_view source_name,
                   " columns");
     } else {
       for (std::size_t column = 0; column < cells.size(); ++column) {
-        const std::size_t index = column_field[column];
-        if (index == kIgnored) continue;
-        const auto field = static_cast<Field>(index);
+        const RecordField* field = column_field[column];
+        if (field == nullptr) continue;
         const std::string_view cell = trim_cell(cells[column]);
         const auto where = [&] { return cell_place(column); };
-        if (field == Field::name) {
-          if (cell.empty()) continue;
-          if (is_valid_utf8(cell)) {
-            record.set_name(cell);
-          } else {
-            record.fail(where() + ": " + quote_for_message(cell) + " is not valid UTF-8");
-          }
-          continue;
-        }
-        // An empty tg_ratio cell means "not known"; a required column must have a value.
-        if (cell.empty() && field == Field::tg_ratio) continue;
+        // An empty cell of an optional column means "not known".
         if (cell.empty()) {
-          record.fail(where() + ": empty cell");
+          if (field->input != FieldInput::optional) record.fail(where() + ": empty cell");
           continue;
         }
-        record.set_text(field, cell, where);
+        if (field->type != FieldType::text) {
+          record.parse_and_store(*field, cell, where);
+        } else if (is_valid_utf8(cell)) {
+          record.store_text(*field, cell);
+        } else {
+          record.fail(where() + ": " + quote_for_message(cell) + " is not valid UTF-8");
+        }
       }
     }
-    const GraspInput* input = record.finish(row_place, [&](Field field) {
-      return cell_place(field_column[static_cast<std::size_t>(field)]);
+    const GraspInput* input = record.finish(row_place, [&](const RecordField& field) {
+      return cell_place(field_column[field_index(field)]);
     });
     const bool keep_reading =
         input ? visitor.on_grasp(*input) : visitor.on_record_error(record.error());
@@ -348,6 +321,9 @@ ReadOutcome read_csv(LineReader& reader, std::string_view source_name,
 // ---- JSON ------------------------------------------------------------------------------
 
 using Json = nlohmann::json;
+
+// The keys of a JSON document: its grasps and the chart settings beside them.
+constexpr std::array<std::string_view, 4> kDocumentKeys = {"grasps", "title", "ratios", "units"};
 
 // Where a JSON event happened: line and column (0: the column is not known).
 struct SourcePosition {
@@ -448,10 +424,9 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
     // The end of a grasp record.
     const GraspInput* input = record_.finish(
         [this] { return format(record_position_) + ": " + record_path_without_dot(); },
-        [this](Field field) {
-          return format(field_positions_[static_cast<std::size_t>(field)]) + ": " +
-                 record_path_without_dot() + "." +
-                 std::string(kFields[static_cast<std::size_t>(field)].first);
+        [this](const RecordField& field) {
+          return format(field_positions_[field_index(field)]) + ": " +
+                 record_path_without_dot() + "." + std::string(field.name);
         });
     ++record_index_;
     if (mode_ == Mode::line) {
@@ -492,8 +467,7 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
       case State::expect_document:
         return invalid("expected a JSON object {\"grasps\": [...]}, found an array");
       case State::expect_record:
-        return invalid("expected a grasp object {\"psi1\": ..., \"psi2\": ..., \"ratio\": ...}, "
-                       "found an array");
+        return invalid("expected a grasp object " + grasp_shape() + ", found an array");
       case State::in_grasps:
         return skip_bad_grasp("an array");
       case State::in_ratios:
@@ -513,9 +487,9 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
     if (skipping()) return true;
     if (state_ == State::in_document) {
       key_ = key;
-      if (key_ != "grasps" && key_ != "title" && key_ != "ratios" && key_ != "units") {
+      if (std::find(kDocumentKeys.begin(), kDocumentKeys.end(), key_) == kDocumentKeys.end()) {
         warn_once("$." + key_, "ignoring unknown key $" + path_step(key_) +
-                                   " (known: grasps, title, ratios, units)");
+                                   " (known: " + join_for_message(kDocumentKeys) + ")");
         depth_to_skip_ = 0;
         state_ = State::skip_value;
         return true;
@@ -528,8 +502,8 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
     key_ = key;
     state_ = State::record_value;
     bool repeated = false;
-    if (const std::optional<Field> field = field_named(key_)) {
-      repeated = std::exchange(seen_fields_[static_cast<std::size_t>(*field)], true);
+    if (const RecordField* field = input_field_named(key_)) {
+      repeated = std::exchange(seen_fields_[field_index(*field)], true);
     } else {
       repeated = std::find(seen_unknown_keys_.begin(), seen_unknown_keys_.end(), key_) !=
                  seen_unknown_keys_.end();
@@ -609,7 +583,7 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
   // An object or array as the value of a record's key: an error for one of the grasp's own
   // fields, skipped (with a warning, once) for any other key.
   void skip_record_value(std::string_view found) {
-    if (field_named(key_)) {
+    if (input_field_named(key_) != nullptr) {
       record_.fail(current_place() + ": " + key_path() + " must be a number or a string, not " +
                    std::string(found));
     } else {
@@ -620,9 +594,10 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
   }
 
   void warn_about_unknown_record_key() {
-    if (is_result_field(key_)) return;
+    if (is_output_field(key_)) return;
     warn_once(key_, "ignoring unknown key " + quote_for_message(key_) +
-                        " in grasp records (known: name, psi1, psi2, ratio, tg_ratio)");
+                        " in grasp records (known: " + join_for_message(input_field_names()) +
+                        ")");
   }
 
   bool invalid(const std::string& message) {
@@ -701,8 +676,7 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
       case State::expect_document:
         return invalid("expected a JSON object {\"grasps\": [...]}");
       case State::expect_record:
-        return invalid(
-            "expected a grasp object {\"psi1\": ..., \"psi2\": ..., \"ratio\": ...}");
+        return invalid("expected a grasp object " + grasp_shape());
       default:
         return invalid("unexpected value");
     }
@@ -730,33 +704,42 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
   void on_record_value(const Scalar& scalar) {
     const SourcePosition position = position_();
     const auto where = [this, position] { return format(position) + ": " + key_path(); };
-    const std::optional<Field> field = field_named(key_);
-    if (!field) {
+    const RecordField* field = input_field_named(key_);
+    if (field == nullptr) {
       warn_about_unknown_record_key();
       return;
     }
-    if (scalar.kind == Scalar::Kind::null && (*field == Field::name || *field == Field::tg_ratio)) {
+    if (scalar.kind == Scalar::Kind::null && field->input == FieldInput::optional) {
       return;  // optional, and not known
     }
-    if (*field == Field::name) {
+    if (field->type == FieldType::text) {
       if (scalar.kind == Scalar::Kind::string) {
-        record_.set_name(scalar.text);
+        record_.store_text(*field, scalar.text);
       } else {
         record_.fail(where() + " must be a string");
       }
       return;
     }
-    field_positions_[static_cast<std::size_t>(*field)] = position;
+    field_positions_[field_index(*field)] = position;
+    const bool angle = field->type == FieldType::angle;
     if (scalar.kind == Scalar::Kind::number) {
-      record_.set_number(*field, scalar.number, scalar.text, where);
-    } else if (scalar.kind == Scalar::Kind::string &&
-               (*field == Field::psi1 || *field == Field::psi2)) {
-      record_.set_text(*field, scalar.text, where);
+      record_.store_number(*field, scalar.number, scalar.text, where);
+    } else if (scalar.kind == Scalar::Kind::string && angle) {
+      record_.parse_and_store(*field, scalar.text, where);
     } else {
-      record_.fail(where() + (*field == Field::psi1 || *field == Field::psi2
-                                ? " must be a number (radians) or an angle string"
-                                : " must be a number"));
+      record_.fail(where() + (angle ? " must be a number (radians) or an angle string"
+                                    : " must be a number"));
     }
+  }
+
+  // `{"psi1": ..., "psi2": ..., "ratio": ...}`: the required fields, for messages.
+  static std::string grasp_shape() {
+    std::string shape = "{";
+    for (const std::string_view name : required_field_names()) {
+      if (shape.size() > 1) shape.append(", ");
+      shape.append("\"").append(name).append("\": ...");
+    }
+    return shape.append("}");
   }
 
   Mode mode_;
@@ -768,12 +751,12 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
   std::string key_{};
   RecordBuilder record_{};
   // The keys of the record being read: its own fields, and any others.
-  std::array<bool, kFields.size()> seen_fields_{};
+  std::array<bool, kRecordFields.size()> seen_fields_{};
   std::vector<std::string> seen_unknown_keys_{};
   std::set<std::string> seen_document_keys_{};
   std::set<std::string> warned_{};
   SourcePosition record_position_{};
-  std::array<SourcePosition, kFields.size()> field_positions_{};
+  std::array<SourcePosition, kRecordFields.size()> field_positions_{};
   std::optional<PendingRecord> pending_{};
   std::size_t record_index_{0};
   bool stopped_by_visitor_{false};

@@ -5,21 +5,14 @@
 namespace iglic::io {
 namespace {
 
-// The names of the fields that `selected` picks, in table order, joined by ", ".
+// The names of the fields that `selected` picks, in table order.
 template <class Selected>
-std::string names_of(const Selected& selected) {
-  std::string names;
+std::vector<std::string_view> names_of(const Selected& selected) {
+  std::vector<std::string_view> names;
   for (const RecordField& field : kRecordFields) {
-    if (!selected(field)) continue;
-    if (!names.empty()) names.append(", ");
-    names.append(field.name);
+    if (selected(field)) names.push_back(field.name);
   }
   return names;
-}
-
-std::string joined(std::string first, const std::string& second) {
-  if (!first.empty() && !second.empty()) first.append(", ");
-  return first.append(second);
 }
 
 }  // namespace
@@ -36,21 +29,23 @@ bool is_output_field(std::string_view name) {
   return field != nullptr && field->input == FieldInput::none;
 }
 
-std::string input_field_names() {
+std::vector<std::string_view> input_field_names() {
   return names_of([](const RecordField& field) { return field.input != FieldInput::none; });
 }
 
-std::string required_field_names() {
+std::vector<std::string_view> required_field_names() {
   return names_of([](const RecordField& field) { return field.input == FieldInput::required; });
 }
 
-std::string optional_field_names() {
-  return joined(names_of([](const RecordField& field) {
-                  return field.input == FieldInput::optional && field.type != FieldType::text;
-                }),
-                names_of([](const RecordField& field) {
-                  return field.input == FieldInput::optional && field.type == FieldType::text;
-                }));
+std::vector<std::string_view> optional_field_names() {
+  std::vector<std::string_view> names = names_of([](const RecordField& field) {
+    return field.input == FieldInput::optional && field.type != FieldType::text;
+  });
+  const std::vector<std::string_view> descriptive = names_of([](const RecordField& field) {
+    return field.input == FieldInput::optional && field.type == FieldType::text;
+  });
+  names.insert(names.end(), descriptive.begin(), descriptive.end());
+  return names;
 }
 
 }  // namespace iglic::io

@@ -71,6 +71,15 @@ std::string quote_for_message(std::string_view text, std::size_t longest) {
   return quoted;
 }
 
+std::string join_for_message(std::span<const std::string_view> names) {
+  std::string joined;
+  for (const std::string_view name : names) {
+    if (!joined.empty()) joined.append(", ");
+    joined.append(name);
+  }
+  return joined;
+}
+
 void append_hex_digits(std::string& out, unsigned char byte) {
   constexpr std::string_view kHex = "0123456789abcdef";
   out += kHex[byte >> 4];

@@ -64,9 +64,10 @@ TEST(RecordFields, ErrorRowsKeepTheNameAndTheErrorOutcome) {
 
 // Messages list the fields from the table: optional model fields before descriptive text.
 TEST(RecordFields, FieldListsForMessages) {
-  EXPECT_EQ(input_field_names(), "name, psi1, psi2, ratio, tg_ratio");
-  EXPECT_EQ(required_field_names(), "psi1, psi2, ratio");
-  EXPECT_EQ(optional_field_names(), "tg_ratio, name");
+  using Names = std::vector<std::string_view>;
+  EXPECT_EQ(input_field_names(), (Names{"name", "psi1", "psi2", "ratio", "tg_ratio"}));
+  EXPECT_EQ(required_field_names(), (Names{"psi1", "psi2", "ratio"}));
+  EXPECT_EQ(optional_field_names(), (Names{"tg_ratio", "name"}));
 }
 
 // Reading classify's output back passes over its result columns and `error`, not inputs.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 namespace iglic::io {
 namespace {
 
@@ -27,6 +29,13 @@ TEST(QuoteForMessage, EscapesControlCharactersAndInvalidUtf8) {
 TEST(QuoteForMessage, CutsLongTextOnAWholeCharacter) {
   EXPECT_EQ(quote_for_message("abcdef", 4), "\"abcd\"...");
   EXPECT_EQ(quote_for_message("ab\xC3\xA9z", 3), "\"ab\"...");
+}
+
+// Names listed in a message are separated by a comma and a space, with nothing around.
+TEST(JoinForMessage, SeparatesNamesByCommas) {
+  const std::vector<std::string_view> names = {"psi1", "psi2", "ratio"};
+  EXPECT_EQ(join_for_message(names), "psi1, psi2, ratio");
+  EXPECT_EQ(join_for_message(std::span<const std::string_view>()), "");
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "iglic/core/liftability.h"
 #include "iglic/core/outcome.h"
@@ -185,13 +186,13 @@ const RecordField* record_field_named(std::string_view name);
 /// classify's own output back passes over them without a warning.
 bool is_output_field(std::string_view name);
 
-/// The names of the input fields, in table order: `name, psi1, psi2, ratio, tg_ratio`.
-std::string input_field_names();
-/// The names of the required fields, in table order: `psi1, psi2, ratio`.
-std::string required_field_names();
+/// The names of the input fields, in table order: name, psi1, psi2, ratio, tg_ratio.
+std::vector<std::string_view> input_field_names();
+/// The names of the required fields, in table order: psi1, psi2, ratio.
+std::vector<std::string_view> required_field_names();
 /// The names of the optional fields: first those that change the classification (angles
 /// and numbers), then those that only describe a record (text), each in table order:
-/// `tg_ratio, name`.
-std::string optional_field_names();
+/// tg_ratio, name.
+std::vector<std::string_view> optional_field_names();
 
 }  // namespace iglic::io

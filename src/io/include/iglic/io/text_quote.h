@@ -1,7 +1,8 @@
 #pragma once
-// Quoting user text inside messages, so that an error about binary garbage or invalid
-// UTF-8 still prints as one readable line.
+// Text inside messages: user text quoted, so that an error about binary garbage or invalid
+// UTF-8 still prints as one readable line, and lists of names.
 
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -14,6 +15,9 @@ bool is_valid_utf8(std::string_view text);
 /// `text` in double quotes, cut to `longest` bytes with "...", control characters and (in
 /// text that is not valid UTF-8) every non-ASCII byte written as \xNN.
 std::string quote_for_message(std::string_view text, std::size_t longest = 40);
+
+/// Names listed in a message, separated by commas: `psi1, psi2, ratio`.
+std::string join_for_message(std::span<const std::string_view> names);
 
 /// Appends the two lowercase hexadecimal digits of `byte` ("1f" for 0x1F), the tail of the
 /// escapes \xNN in messages and \u00NN in JSON strings.
