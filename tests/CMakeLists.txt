@@ -33,6 +33,7 @@ iglic_add_test(figure_tests
   LINKS iglic_figure iglic_figure_guard)
 iglic_add_test(io_tests
   SOURCES io/atomic_file_test.cc
+          io/csv_table_test.cc
           io/explain_test.cc
           io/number_text_test.cc
           io/grasp_reader_test.cc
@@ -42,6 +43,9 @@ iglic_add_test(io_tests
           io/text_quote_test.cc
   # nlohmann-json reads the writers' output back, independently of iglic's own readers.
   LINKS iglic_io iglic_io_guard iglic_test_support nlohmann_json::nlohmann_json)
+# The io layer's own parts (the CSV table, the JSON stream) are tested at their private
+# interfaces too.
+target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 iglic_add_test(render_tests
   SOURCES render/chart_renderer_test.cc
   LINKS iglic_render iglic_render_guard iglic_test_support PkgConfig::Cairo)

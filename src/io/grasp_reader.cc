@@ -11,7 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "iglic/core/number_format.h"
+#include "grasp_record_reader.h"
+#include "input_lines.h"
 #include "iglic/io/number_text.h"
 #include "iglic/io/record_fields.h"
 #include "iglic/io/text_quote.h"
@@ -25,81 +26,6 @@ const RecordField* input_field_named(std::string_view name) {
   return field != nullptr && field->input != FieldInput::none ? field : nullptr;
 }
 
-// Accumulates one record's fields, whichever format they come from, and checks them as a
-// whole at the end. Places for messages are passed as callables and only built on an error,
-// so a good record costs no string work.
-class RecordBuilder {
- public:
-  void clear() {
-    input_.name.reset();
-    input_.grasp = GraspConfiguration{};
-    present_ = {};
-    error_.clear();
-  }
-  bool failed() const { return !error_.empty(); }
-  void fail(std::string message) {
-    if (error_.empty()) error_ = std::move(message);
-  }
-
-  // Stores the value of a text field.
-  void store_text(const RecordField& field, std::string_view text) {
-    field.store_text(input_, text);
-    present_[field_index(field)] = true;
-  }
-
-  // Stores an angle or number field given as text (a CSV cell or a JSON string), parsed as
-  // the field's type says; where() names it.
-  template <class Where>
-  void parse_and_store(const RecordField& field, std::string_view text, const Where& where) {
-    const bool angle = field.type == FieldType::angle;
-    const ParsedNumber parsed = angle ? parse_angle(text) : parse_number(text);
-    if (parsed.error != NumberTextError::none) {
-      fail(where() + ": " + describe_number_error(text, parsed.error, angle));
-      return;
-    }
-    store_number(field, parsed.value, text, where);
-  }
-
-  // Stores an angle or number field; `text` is how it was written, for messages.
-  template <class Where>
-  void store_number(const RecordField& field, double value, std::string_view text,
-                    const Where& where) {
-    if (!std::isfinite(value)) {
-      fail(where() + ": " + describe_number_error(text, NumberTextError::out_of_range, false));
-      return;
-    }
-    field.store_number(input_, value);
-    present_[field_index(field)] = true;
-  }
-
-  // The finished record, or null after which error() tells why. record_place() names the
-  // record (for a missing field), field_place(field) a field (for a value the model refuses).
-  template <class RecordPlace, class FieldPlace>
-  const GraspInput* finish(const RecordPlace& record_place, const FieldPlace& field_place) {
-    for (const RecordField& field : kRecordFields) {
-      if (!failed() && field.input == FieldInput::required && !present_[field_index(field)]) {
-        fail(record_place() + ": missing " + std::string(field.name));
-      }
-    }
-    if (!failed()) {
-      if (const auto invalid = grasp_configuration_error(input_.grasp)) {
-        std::string value;
-        append_number(value, grasp_field_value(input_.grasp, invalid->field));
-        fail(field_place(*record_field_named(grasp_field_name(invalid->field))) + ": " + value +
-             " " + std::string(invalid->requirement));
-      }
-    }
-    return failed() ? nullptr : &input_;
-  }
-
-  RecordError error() const { return {error_, input_.name}; }
-
- private:
-  GraspInput input_{};
-  std::array<bool, kRecordFields.size()> present_{};
-  std::string error_{};
-};
-
 // `key` as a step of a JSON path: `.psi1` for a plain name, otherwise `["..."]` quoted for
 // messages, so that a key holding a line break or invalid UTF-8 still prints on one line.
 std::string path_step(std::string_view key) {
@@ -112,210 +38,6 @@ std::string path_step(std::string_view key) {
   std::string step(1, plain ? '.' : '[');
   if (plain) return step.append(key);
   return step.append(quote_for_message(key)).append(1, ']');
-}
-
-std::string place(std::string_view source_name, std::size_t line) {
-  return std::string(source_name) + ":" + std::to_string(line);
-}
-
-// ---- CSV -------------------------------------------------------------------------------
-
-// Splits a CSV record into cells, with RFC 4180 quoting; blanks around a quoted cell are
-// allowed. Unquoted cells are views of `record`; quoted ones are unescaped into `storage`,
-// reserved up front so that the views into it stay valid.
-enum class CsvSplit { ok, unterminated_quote, misplaced_quote };
-
-CsvSplit split_csv_line(std::string_view record, std::vector<std::string_view>& cells,
-                        std::string& storage) {
-  cells.clear();
-  storage.clear();
-  storage.reserve(record.size());
-  const auto skip_blanks = [&record](std::size_t i) {
-    while (i < record.size() && (record[i] == ' ' || record[i] == '\t')) ++i;
-    return i;
-  };
-  std::size_t i = 0;
-  while (true) {
-    if (const std::size_t first = skip_blanks(i); first < record.size() && record[first] == '"') {
-      const std::size_t start = storage.size();
-      i = first + 1;
-      while (true) {
-        if (i >= record.size()) return CsvSplit::unterminated_quote;
-        if (record[i] == '"') {
-          if (i + 1 < record.size() && record[i + 1] == '"') {
-            storage += '"';
-            i += 2;
-            continue;
-          }
-          ++i;
-          break;
-        }
-        storage += record[i++];
-      }
-      cells.emplace_back(storage.data() + start, storage.size() - start);
-      i = skip_blanks(i);
-      if (i < record.size() && record[i] != ',') return CsvSplit::misplaced_quote;
-    } else {
-      const std::size_t comma = record.find(',', i);
-      const std::size_t stop = comma == std::string_view::npos ? record.size() : comma;
-      const std::string_view cell = record.substr(i, stop - i);
-      if (cell.find('"') != std::string_view::npos) return CsvSplit::misplaced_quote;
-      cells.push_back(cell);
-      i = stop;
-    }
-    if (i >= record.size()) return CsvSplit::ok;
-    ++i;  // past the comma
-  }
-}
-
-bool is_blank(std::string_view line) {
-  return line.find_first_not_of(" \t") == std::string_view::npos;
-}
-
-std::string_view trim_cell(std::string_view cell) {
-  const std::size_t first = cell.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  const std::size_t last = cell.find_last_not_of(" \t");
-  return cell.substr(first, last - first + 1);
-}
-
-ReadOutcome read_csv(LineReader& reader, std::string_view source_name,
-                     GraspVisitor& visitor) {
-  std::vector<std::string_view> cells;
-  std::string storage;
-  std::string_view line;
-
-  const auto read_failure = [&](LineReader::Status status) {
-    if (status == LineReader::Status::too_long) {
-      return ReadOutcome{ReadOutcome::Kind::invalid,
-                         place(source_name, reader.line_number()) + ": line longer than " +
-                             std::to_string(kLongestLine) + " bytes"};
-    }
-    return ReadOutcome{ReadOutcome::Kind::unreadable,
-                       std::string(source_name) + ": cannot read: " +
-                           std::strerror(reader.read_errno())};
-  };
-
-  // The header: the first line that is not blank.
-  LineReader::Status status;
-  while ((status = reader.next_line(line)) == LineReader::Status::line && is_blank(line)) {
-  }
-  if (status == LineReader::Status::end) {
-    return {ReadOutcome::Kind::invalid,
-            std::string(source_name) + ": empty input: expected a header row naming the columns " +
-                join_for_message(required_field_names()) + " (and optionally " +
-                join_for_message(optional_field_names()) + ")"};
-  }
-  if (status != LineReader::Status::line) return read_failure(status);
-  const std::string header_place = place(source_name, reader.line_number());
-  if (const CsvSplit split = split_csv_line(line, cells, storage); split != CsvSplit::ok) {
-    return {ReadOutcome::Kind::invalid,
-            header_place + (split == CsvSplit::misplaced_quote
-                                ? ": header row has a misplaced quote"
-                                : ": header row has an unterminated quote")};
-  }
-  constexpr std::size_t kIgnored = static_cast<std::size_t>(-1);
-  std::vector<const RecordField*> column_field(cells.size(), nullptr);
-  std::array<std::size_t, kRecordFields.size()> field_column;
-  field_column.fill(kIgnored);
-  std::vector<std::string> column_names;
-  for (std::size_t column = 0; column < cells.size(); ++column) {
-    const std::string_view name = trim_cell(cells[column]);
-    column_names.emplace_back(name);
-    const RecordField* field = input_field_named(name);
-    if (field == nullptr) {
-      if (!is_output_field(name)) {
-        visitor.on_warning(header_place + ": ignoring unknown column " +
-                           quote_for_message(name) + " (known: " +
-                           join_for_message(input_field_names()) + ")");
-      }
-      continue;
-    }
-    const std::size_t index = field_index(*field);
-    if (field_column[index] != kIgnored) {
-      return {ReadOutcome::Kind::invalid,
-              header_place + ": column " + std::string(name) + " appears twice (columns " +
-                  std::to_string(field_column[index] + 1) + " and " +
-                  std::to_string(column + 1) + ")"};
-    }
-    field_column[index] = column;
-    column_field[column] = field;
-  }
-  for (const std::string_view required : required_field_names()) {
-    if (field_column[field_index(*record_field_named(required))] == kIgnored) {
-      return {ReadOutcome::Kind::invalid,
-              header_place + ": header lacks the column " + std::string(required) +
-                  " (required: " + join_for_message(required_field_names()) + "; optional: " +
-                  join_for_message(optional_field_names()) + ")"};
-    }
-  }
-
-  RecordBuilder record;
-  std::string multi_line_record;  // a record whose quoted cell holds line breaks
-  while ((status = reader.next_line(line)) == LineReader::Status::line) {
-    if (is_blank(line)) continue;
-    const std::size_t record_line = reader.line_number();
-    const auto row_place = [&] { return place(source_name, record_line); };
-    const auto cell_place = [&](std::size_t column) {
-      return row_place() + ": column " + column_names[column];
-    };
-    record.clear();
-    std::string_view record_text = line;
-    CsvSplit split = split_csv_line(record_text, cells, storage);
-    // A quoted cell may go on over the next lines (RFC 4180), up to the line limit.
-    while (split == CsvSplit::unterminated_quote) {
-      if (record_text.data() != multi_line_record.data()) multi_line_record.assign(record_text);
-      std::string_view next;
-      status = reader.next_line(next);
-      if (status != LineReader::Status::line) break;
-      if (multi_line_record.size() + 1 + next.size() > kLongestLine) {
-        return {ReadOutcome::Kind::invalid,
-                row_place() + ": record longer than " + std::to_string(kLongestLine) + " bytes"};
-      }
-      multi_line_record.append(1, '\n').append(next);
-      record_text = multi_line_record;
-      split = split_csv_line(record_text, cells, storage);
-    }
-    if (status == LineReader::Status::too_long || status == LineReader::Status::read_error) {
-      return read_failure(status);
-    }
-    if (split == CsvSplit::unterminated_quote) {
-      record.fail(row_place() + ": a quoted cell is not closed before the end of the input");
-    } else if (split == CsvSplit::misplaced_quote) {
-      record.fail(row_place() + ": misplaced quote (a quoted cell must be the whole cell)");
-    } else if (cells.size() != column_field.size()) {
-      record.fail(row_place() + ": " + std::to_string(cells.size()) +
-                  " cells, but the header has " + std::to_string(column_field.size()) +
-                  " columns");
-    } else {
-      for (std::size_t column = 0; column < cells.size(); ++column) {
-        const RecordField* field = column_field[column];
-        if (field == nullptr) continue;
-        const std::string_view cell = trim_cell(cells[column]);
-        const auto where = [&] { return cell_place(column); };
-        // An empty cell of an optional column means "not known".
-        if (cell.empty()) {
-          if (field->input != FieldInput::optional) record.fail(where() + ": empty cell");
-          continue;
-        }
-        if (field->type != FieldType::text) {
-          record.parse_and_store(*field, cell, where);
-        } else if (is_valid_utf8(cell)) {
-          record.store_text(*field, cell);
-        } else {
-          record.fail(where() + ": " + quote_for_message(cell) + " is not valid UTF-8");
-        }
-      }
-    }
-    const GraspInput* input = record.finish(row_place, [&](const RecordField& field) {
-      return cell_place(field_column[field_index(field)]);
-    });
-    const bool keep_reading =
-        input ? visitor.on_grasp(*input) : visitor.on_record_error(record.error());
-    if (!keep_reading) return {ReadOutcome::Kind::stopped, {}};
-  }
-  if (status != LineReader::Status::end) return read_failure(status);
-  return {};
 }
 
 // ---- JSON ------------------------------------------------------------------------------
@@ -749,7 +471,7 @@ class GraspSaxHandler : public nlohmann::json_sax<Json> {
   State state_{State::expect_document};
   int depth_to_skip_{0};
   std::string key_{};
-  RecordBuilder record_{};
+  GraspRecord record_{};
   // The keys of the record being read: its own fields, and any others.
   std::array<bool, kRecordFields.size()> seen_fields_{};
   std::vector<std::string> seen_unknown_keys_{};
@@ -809,10 +531,7 @@ ReadOutcome read_json_document(LineReader& reader, std::string_view source_name,
   });
   const bool complete = Json::sax_parse(ByteIterator(reader), ByteIterator(), &handler);
   ReadOutcome outcome;
-  if (reader.read_errno() != 0) {
-    return {ReadOutcome::Kind::unreadable,
-            std::string(source_name) + ": cannot read: " + std::strerror(reader.read_errno())};
-  }
+  if (reader.read_errno() != 0) return read_failure(reader, source_name);
   if (handler.stopped_by_visitor()) return {ReadOutcome::Kind::stopped, {}};
   if (!complete) return {ReadOutcome::Kind::invalid, handler.invalid_message()};
   if (!handler.saw_grasps()) {
@@ -844,15 +563,7 @@ ReadOutcome read_json_lines(LineReader& reader, std::string_view source_name,
       if (!visitor.on_record_error(error)) return {ReadOutcome::Kind::stopped, {}};
     }
   }
-  if (status == LineReader::Status::too_long) {
-    return {ReadOutcome::Kind::invalid, place(source_name, reader.line_number()) +
-                                            ": line longer than " +
-                                            std::to_string(kLongestLine) + " bytes"};
-  }
-  if (status == LineReader::Status::read_error) {
-    return {ReadOutcome::Kind::unreadable,
-            std::string(source_name) + ": cannot read: " + std::strerror(reader.read_errno())};
-  }
+  if (status != LineReader::Status::end) return line_failure(reader, status, source_name);
   return {};
 }
 
@@ -906,7 +617,7 @@ std::string_view input_format_name(InputFormat format) {
 ReadOutcome read_grasps(LineReader& reader, InputFormat format, std::string_view source_name,
                         GraspVisitor& visitor) {
   switch (format) {
-    case InputFormat::csv: return read_csv(reader, source_name, visitor);
+    case InputFormat::csv: return read_grasp_table(reader, source_name, visitor);
     case InputFormat::jsonl: return read_json_lines(reader, source_name, visitor);
     case InputFormat::json: return read_json_document(reader, source_name, visitor);
   }

@@ -2,8 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <numbers>
+
+#include "support/run_binary.h"
 
 namespace iglic::io {
 namespace {
@@ -31,15 +32,11 @@ struct ReadResult {
 };
 
 ReadResult read_text(const std::string& text, InputFormat format, bool keep_going = true) {
-  std::FILE* file = std::tmpfile();
-  std::fwrite(text.data(), 1, text.size(), file);
-  std::fflush(file);
-  std::rewind(file);
-  LineReader reader(fileno(file));
+  const testing::TextInput input(text);
+  LineReader reader(input.fd());
   ReadResult result;
   result.collected.keep_going = keep_going;
   result.outcome = read_grasps(reader, format, "in", result.collected);
-  std::fclose(file);
   return result;
 }
 

@@ -64,6 +64,17 @@ void write_file(const std::string& path, const std::string& content) {
   stream << content;
 }
 
+TextInput::TextInput(std::string_view text) : file_(std::tmpfile()) {
+  if (file_ == nullptr) throw std::runtime_error("cannot create a temporary file");
+  std::fwrite(text.data(), 1, text.size(), file_);
+  std::fflush(file_);
+  std::rewind(file_);
+}
+
+TextInput::~TextInput() { std::fclose(file_); }
+
+int TextInput::fd() const { return fileno(file_); }
+
 namespace {
 
 // Starts iglic with `arguments` from `directory` (the source root when empty), its standard

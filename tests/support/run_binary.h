@@ -5,6 +5,7 @@
 #include <sys/types.h>
 
 #include <cstddef>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -89,5 +90,20 @@ std::string read_file(const std::string& path);
 
 /// Writes `content` to `path`, replacing it.
 void write_file(const std::string& path, const std::string& content);
+
+/// An unnamed temporary file holding `text`, open for reading from its start: the input
+/// of a reader under test. Removed when it goes.
+class TextInput {
+ public:
+  explicit TextInput(std::string_view text);
+  ~TextInput();
+  TextInput(const TextInput&) = delete;
+  TextInput& operator=(const TextInput&) = delete;
+
+  int fd() const;
+
+ private:
+  std::FILE* file_;
+};
 
 }  // namespace iglic::testing
