@@ -68,11 +68,13 @@ target_link_libraries(iglic_figure PUBLIC iglic_core PRIVATE iglic_figure_guard 
 # Reading grasps and writing results: CSV, JSON Lines, JSON, text.
 add_library(iglic_io STATIC
   src/io/atomic_file.cc
+  src/io/chart_settings_reader.cc
   src/io/csv_table.cc
   src/io/explain.cc
   src/io/grasp_reader.cc
   src/io/grasp_record_reader.cc
   src/io/input_lines.cc
+  src/io/json_stream.cc
   src/io/number_text.cc
   src/io/record_fields.cc
   src/io/result_writer.cc

@@ -9,6 +9,12 @@
 namespace iglic::io {
 namespace {
 
+// The field named `name` if the readers take it, else null.
+const RecordField* input_field_named(std::string_view name) {
+  const RecordField* field = record_field_named(name);
+  return field != nullptr && field->input != FieldInput::none ? field : nullptr;
+}
+
 // Stores the cells of the table's current record; `fields[known]` is the field of the
 // known column `known`. Cells are taken in the header's order, so the first bad one is
 // the one reported.
@@ -79,6 +85,94 @@ ReadOutcome read_grasp_table(LineReader& reader, std::string_view source_name,
         input ? visitor.on_grasp(*input) : visitor.on_record_error(record.error());
     if (!keep_reading) return {ReadOutcome::Kind::stopped, {}};
   }
+}
+
+GraspJsonReader::GraspJsonReader(GraspVisitor& visitor, UnknownKeyWarnings& warnings)
+    : visitor_(visitor), warnings_(warnings),
+      input_field_list_(join_for_message(input_field_names())) {}
+
+std::string GraspJsonReader::record_shape() const {
+  std::string shape = "{";
+  for (const std::string_view name : required_field_names()) {
+    if (shape.size() > 1) shape.append(", ");
+    shape.append("\"").append(name).append("\": ...");
+  }
+  return shape.append("}");
+}
+
+void GraspJsonReader::begin_record(const JsonPosition& position) {
+  record_.clear();
+  record_position_ = position;
+}
+
+void GraspJsonReader::scalar(const JsonScalar& scalar, const JsonPath& path,
+                             const JsonPosition& position) {
+  const std::string_view key = path.last().key;
+  const RecordField* field = input_field_named(key);
+  if (field == nullptr) {
+    warn_about_unknown_key(key, position);
+    return;
+  }
+  if (scalar.kind == JsonScalar::Kind::null && field->input == FieldInput::optional) return;
+  const auto where = [&] { return position.text() + ": " + path.text(); };
+  if (field->type == FieldType::text) {
+    if (scalar.kind == JsonScalar::Kind::string) {
+      record_.store_text(*field, scalar.text);
+    } else {
+      record_.fail(where() + " must be a string");
+    }
+    return;
+  }
+  field_positions_[field_index(*field)] = position;
+  const bool angle = field->type == FieldType::angle;
+  if (scalar.kind == JsonScalar::Kind::number) {
+    record_.store_number(*field, scalar.number, scalar.text, where);
+  } else if (scalar.kind == JsonScalar::Kind::string && angle) {
+    record_.parse_and_store(*field, scalar.text, where);
+  } else {
+    record_.fail(where() + (angle ? " must be a number (radians) or an angle string"
+                                  : " must be a number"));
+  }
+}
+
+JsonNext GraspJsonReader::begin_container(JsonContainer container, const JsonPath& path,
+                                          const JsonPosition& position) {
+  // A grasp's fields are scalars: an object or array is an error as the value of one of
+  // them, and passed over as the value of any other key.
+  const std::string_view key = path.last().key;
+  if (input_field_named(key) != nullptr) {
+    record_.fail(position.text() + ": " + path.text() + " must be a number or a string, not " +
+                 (container == JsonContainer::object ? "an object" : "an array"));
+  } else {
+    warn_about_unknown_key(key, position);
+  }
+  return JsonNext::skip;
+}
+
+void GraspJsonReader::end_record(const JsonPath& path, const JsonPosition&) {
+  finished_ = record_.finish(
+      [&] { return record_position_.text() + ": " + path.text(); },
+      [&](const RecordField& field) {
+        return field_positions_[field_index(field)].text() + ": " + path.text() + "." +
+               std::string(field.name);
+      });
+}
+
+bool GraspJsonReader::hand_over() {
+  return finished_ ? visitor_.on_grasp(*finished_) : visitor_.on_record_error(record_.error());
+}
+
+bool GraspJsonReader::hand_over_unreadable(std::string message) {
+  RecordError error;
+  error.message = std::move(message);
+  return visitor_.on_record_error(error);
+}
+
+void GraspJsonReader::warn_about_unknown_key(std::string_view key, const JsonPosition& position) {
+  if (is_output_field(key)) return;
+  warnings_.warn(key, position,
+                 "ignoring unknown key " + quote_for_message(key) + " in grasp records (known: " +
+                     input_field_list_ + ")");
 }
 
 }  // namespace iglic::io

@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "json_stream.h"
 #include "iglic/core/liftability.h"
 #include "iglic/core/number_format.h"
 #include "iglic/io/grasp_reader.h"
@@ -90,5 +91,37 @@ class GraspRecord {
 /// Reads a CSV table of grasps, a grasp a row, handing each to `visitor` in input order.
 ReadOutcome read_grasp_table(LineReader& reader, std::string_view source_name,
                              GraspVisitor& visitor);
+
+/// Reads grasp objects from JSON events: `{"psi1": ..., "psi2": ..., "ratio": ...}`, with
+/// numbers or, for the angles, angle strings, and the optional fields. Other keys are
+/// passed over, with a warning unless they are classify's own output fields.
+class GraspJsonReader final : public JsonRecordReader {
+ public:
+  GraspJsonReader(GraspVisitor& visitor, UnknownKeyWarnings& warnings);
+
+  std::string_view record_name() const override { return "grasp object"; }
+  std::string record_shape() const override;
+  void begin_record(const JsonPosition& position) override;
+  void scalar(const JsonScalar& scalar, const JsonPath& path,
+              const JsonPosition& position) override;
+  JsonNext begin_container(JsonContainer container, const JsonPath& path,
+                           const JsonPosition& position) override;
+  void fault(std::string message) override { record_.fail(std::move(message)); }
+  void end_record(const JsonPath& path, const JsonPosition& position) override;
+  bool hand_over() override;
+  bool hand_over_unreadable(std::string message) override;
+
+ private:
+  void warn_about_unknown_key(std::string_view key, const JsonPosition& position);
+
+  GraspVisitor& visitor_;
+  UnknownKeyWarnings& warnings_;
+  std::string input_field_list_;  // for warnings: `name, psi1, psi2, ratio, tg_ratio`
+  GraspRecord record_{};
+  const GraspInput* finished_{nullptr};
+  JsonPosition record_position_{};
+  // Where each numeric field's value is, for a value the model refuses.
+  std::array<JsonPosition, kRecordFields.size()> field_positions_{};
+};
 
 }  // namespace iglic::io
