@@ -147,6 +147,24 @@ TEST(JsonDocumentReader, ReadsGraspsAndChartSettings) {
   EXPECT_EQ(result.collected.errors[0].message.rfind("in:3:", 0), 0u);
 }
 
+// A chart setting of the wrong kind makes the whole document invalid, named by its path.
+TEST(JsonDocumentReader, BadChartSettingsAreRefusedByPath) {
+  const auto message = [](const std::string& text) {
+    return read_text(text, InputFormat::json).outcome.message;
+  };
+  EXPECT_EQ(message("{\"grasps\": [], \"ratios\": [0.5, null]}"),
+            "in:1:36: $.ratios[1] must be a finite number");
+  EXPECT_EQ(message("{\"grasps\": [], \"ratios\": 2}"),
+            "in:1:27: $.ratios must be an array of numbers, not a single value");
+  EXPECT_EQ(message("{\"units\": \"grad\", \"grasps\": []}"),
+            "in:1:17: $.units must be \"rad\" or \"deg\", not \"grad\"");
+  EXPECT_EQ(message("{\"title\": [], \"grasps\": []}"),
+            "in:1:12: $.title must be a string, not an array");
+  const ReadResult untitled = read_text("{\"title\": null, \"grasps\": []}", InputFormat::json);
+  EXPECT_EQ(untitled.outcome.kind, ReadOutcome::Kind::finished);
+  EXPECT_FALSE(untitled.outcome.settings.title);
+}
+
 // Syntax errors give line and column; a document without "grasps" is refused.
 TEST(JsonDocumentReader, SyntaxErrorsAndMissingGrasps) {
   const ReadResult truncated = read_text("{\"grasps\": [\n{\"psi1\": 1,", InputFormat::json);
