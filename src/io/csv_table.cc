@@ -1,6 +1,7 @@
 #include "csv_table.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "input_lines.h"
 #include "iglic/io/text_quote.h"

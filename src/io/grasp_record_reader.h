@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "json_stream.h"
 #include "iglic/core/liftability.h"

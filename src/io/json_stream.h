@@ -18,6 +18,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "iglic/io/grasp_reader.h"
 #include "iglic/io/streams.h"
