@@ -41,13 +41,21 @@ iglic_add_test(figure_tests
   LINKS iglic_figure iglic_figure_guard)
 iglic_add_test(io_tests
   SOURCES io/atomic_file_test.cc
+          io/csv_table_test.cc
           io/explain_test.cc
           io/number_text_test.cc
           io/grasp_reader_test.cc
+          io/grasp_record_reader_test.cc
+          io/json_stream_test.cc
+          io/record_fields_test.cc
           io/result_writer_test.cc
           io/streams_test.cc
+          io/text_quote_test.cc
   # nlohmann-json reads the writers' output back, independently of iglic's own readers.
   LINKS iglic_io iglic_io_guard iglic_test_support nlohmann_json::nlohmann_json)
+# The io layer's own parts (the CSV table, the JSON stream) are tested at their private
+# interfaces too.
+target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 iglic_add_test(render_tests
   SOURCES render/canvas_test.cc
           render/chart_renderer_test.cc

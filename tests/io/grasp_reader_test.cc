@@ -2,8 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <numbers>
+
+#include "support/run_binary.h"
 
 namespace iglic::io {
 namespace {
@@ -31,15 +32,11 @@ struct ReadResult {
 };
 
 ReadResult read_text(const std::string& text, InputFormat format, bool keep_going = true) {
-  std::FILE* file = std::tmpfile();
-  std::fwrite(text.data(), 1, text.size(), file);
-  std::fflush(file);
-  std::rewind(file);
-  LineReader reader(fileno(file));
+  const testing::TextInput input(text);
+  LineReader reader(input.fd());
   ReadResult result;
   result.collected.keep_going = keep_going;
   result.outcome = read_grasps(reader, format, "in", result.collected);
-  std::fclose(file);
   return result;
 }
 
@@ -148,6 +145,24 @@ TEST(JsonDocumentReader, ReadsGraspsAndChartSettings) {
             std::string::npos)
       << result.collected.errors[0].message;
   EXPECT_EQ(result.collected.errors[0].message.rfind("in:3:", 0), 0u);
+}
+
+// A chart setting of the wrong kind makes the whole document invalid, named by its path.
+TEST(JsonDocumentReader, BadChartSettingsAreRefusedByPath) {
+  const auto message = [](const std::string& text) {
+    return read_text(text, InputFormat::json).outcome.message;
+  };
+  EXPECT_EQ(message("{\"grasps\": [], \"ratios\": [0.5, null]}"),
+            "in:1:36: $.ratios[1] must be a finite number");
+  EXPECT_EQ(message("{\"grasps\": [], \"ratios\": 2}"),
+            "in:1:27: $.ratios must be an array of numbers, not a single value");
+  EXPECT_EQ(message("{\"units\": \"grad\", \"grasps\": []}"),
+            "in:1:17: $.units must be \"rad\" or \"deg\", not \"grad\"");
+  EXPECT_EQ(message("{\"title\": [], \"grasps\": []}"),
+            "in:1:12: $.title must be a string, not an array");
+  const ReadResult untitled = read_text("{\"title\": null, \"grasps\": []}", InputFormat::json);
+  EXPECT_EQ(untitled.outcome.kind, ReadOutcome::Kind::finished);
+  EXPECT_FALSE(untitled.outcome.settings.title);
 }
 
 // Syntax errors give line and column; a document without "grasps" is refused.
