@@ -82,6 +82,7 @@ add_library(iglic_io STATIC
   src/io/input_lines.cc
   src/io/json_stream.cc
   src/io/number_text.cc
+  src/io/object_record_reader.cc
   src/io/record_fields.cc
   src/io/result_writer.cc
   src/io/streams.cc

@@ -74,6 +74,10 @@ class StreamHandler : public nlohmann::json_sax<Json> {
     document_keys_ = join_for_message(keys);
   }
 
+  // For a document that may also be one record itself: one whose first key is not the
+  // records array's, nor a setting's.
+  void allow_one_record() { one_record_allowed_ = true; }
+
   // For JSON Lines: prepares for the next line.
   void start_line() {
     depth_ = 0;
@@ -194,7 +198,7 @@ class StreamHandler : public nlohmann::json_sax<Json> {
   struct Frame {
     JsonContainer container{};
     Owner owner{};
-    std::size_t elements{};  // values begun so far, in an array
+    std::size_t elements{};  // values begun so far in an array; keys met in the document
     KeysMet keys{};          // in an object
   };
 
@@ -240,8 +244,12 @@ class StreamHandler : public nlohmann::json_sax<Json> {
   bool on_document_key(Frame& frame, const JsonPosition& position) {
     const std::string_view key = steps_[depth_ - 1].key;
     const std::span<const std::string_view> setting_keys = settings_->keys();
-    if (key != records_key_ &&
-        std::find(setting_keys.begin(), setting_keys.end(), key) == setting_keys.end()) {
+    const bool known = key == records_key_ || std::find(setting_keys.begin(), setting_keys.end(),
+                                                        key) != setting_keys.end();
+    if (!known && one_record_allowed_ && depth_ == 1 && frame.elements == 0) {
+      return become_record(frame);
+    }
+    if (!known) {
       warnings_->warn("$." + std::string(key), position,
                       "ignoring unknown key " + path().text() + " (known: " + document_keys_ +
                           ")");
@@ -249,6 +257,19 @@ class StreamHandler : public nlohmann::json_sax<Json> {
       return true;
     }
     if (!frame.keys.insert(key)) return invalid(position, path().text() + " appears twice");
+    ++frame.elements;
+    return true;
+  }
+
+  // The document turns out to be one record: the document's frame becomes the record's,
+  // which began at the document's `{`, and the key just read is the record's first.
+  bool become_record(Frame& frame) {
+    frame.owner = Owner::record;
+    record_depth_ = 0;
+    saw_records_ = true;
+    records_.begin_record(document_start_);
+    frame.keys.insert(steps_[depth_ - 1].key);
+    key_value_expected_ = true;
     return true;
   }
 
@@ -262,6 +283,7 @@ class StreamHandler : public nlohmann::json_sax<Json> {
       }
       push(container, mode_ == Mode::document ? Owner::document : Owner::record);
       if (mode_ == Mode::lines) records_.begin_record(position);
+      document_start_ = position;
       return true;
     }
     switch (frames_[depth_ - 1].owner) {
@@ -356,6 +378,10 @@ class StreamHandler : public nlohmann::json_sax<Json> {
     if (mode_ == Mode::lines) {
       return "expected a " + std::string(records_.record_name()) + " " + records_.record_shape();
     }
+    if (one_record_allowed_) {
+      return "expected a " + std::string(records_.record_name()) + " " + records_.record_shape() +
+             " or {\"" + std::string(records_key_) + "\": [...]}";
+    }
     return "expected a JSON object {\"" + std::string(records_key_) + "\": [...]}";
   }
 
@@ -382,6 +408,8 @@ class StreamHandler : public nlohmann::json_sax<Json> {
   bool key_value_expected_{false};
   bool stopped_by_reader_{false};
   bool saw_records_{false};
+  bool one_record_allowed_{false};
+  JsonPosition document_start_{};
   std::string invalid_message_{};
 };
 
@@ -458,12 +486,11 @@ void UnknownKeyWarnings::warn(std::string_view key, const JsonPosition& position
 
 void JsonRecordReader::end_container(JsonContainer, const JsonPath&, const JsonPosition&) {}
 
-ReadOutcome read_json_document(LineReader& reader, std::string_view source_name,
-                               std::string_view records_key, JsonRecordReader& records,
-                               JsonSettingsReader& settings, UnknownKeyWarnings& warnings) {
-  StreamHandler handler(StreamHandler::Mode::document, reader, source_name, records);
-  handler.read_document(records_key, settings, warnings);
-  const bool complete = Json::sax_parse(ByteIterator(reader), ByteIterator(), &handler);
+namespace {
+
+// The document outcome once parsing has ended.
+ReadOutcome document_outcome(const StreamHandler& handler, bool complete, LineReader& reader,
+                             std::string_view source_name, std::string_view records_key) {
   if (reader.read_errno() != 0) return read_failure(reader, source_name);
   if (handler.stopped_by_reader()) return {ReadOutcome::Kind::stopped, {}};
   if (!complete) return {ReadOutcome::Kind::invalid, handler.invalid_message()};
@@ -473,6 +500,40 @@ ReadOutcome read_json_document(LineReader& reader, std::string_view source_name,
                                             "\" array (write {\"" + key + "\": []} for none)"};
   }
   return {};
+}
+
+// Settings for a document that carries none.
+class NoSettings final : public JsonSettingsReader {
+ public:
+  std::span<const std::string_view> keys() const override { return {}; }
+  std::optional<std::string> scalar(const JsonScalar&, const JsonPath&) override {
+    return std::nullopt;
+  }
+  std::optional<std::string> begin_container(JsonContainer, const JsonPath&) override {
+    return std::nullopt;
+  }
+};
+
+}  // namespace
+
+ReadOutcome read_json_document(LineReader& reader, std::string_view source_name,
+                               std::string_view records_key, JsonRecordReader& records,
+                               JsonSettingsReader& settings, UnknownKeyWarnings& warnings) {
+  StreamHandler handler(StreamHandler::Mode::document, reader, source_name, records);
+  handler.read_document(records_key, settings, warnings);
+  const bool complete = Json::sax_parse(ByteIterator(reader), ByteIterator(), &handler);
+  return document_outcome(handler, complete, reader, source_name, records_key);
+}
+
+ReadOutcome read_json_records_or_record(LineReader& reader, std::string_view source_name,
+                                        std::string_view records_key, JsonRecordReader& records,
+                                        UnknownKeyWarnings& warnings) {
+  StreamHandler handler(StreamHandler::Mode::document, reader, source_name, records);
+  NoSettings settings;
+  handler.read_document(records_key, settings, warnings);
+  handler.allow_one_record();
+  const bool complete = Json::sax_parse(ByteIterator(reader), ByteIterator(), &handler);
+  return document_outcome(handler, complete, reader, source_name, records_key);
 }
 
 ReadOutcome read_json_lines(LineReader& reader, std::string_view source_name,

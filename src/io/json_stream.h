@@ -168,6 +168,14 @@ ReadOutcome read_json_document(LineReader& reader, std::string_view source_name,
                                std::string_view records_key, JsonRecordReader& records,
                                JsonSettingsReader& settings, UnknownKeyWarnings& warnings);
 
+/// Reads a JSON document that is either `{"<records_key>": [...]}`, each element of the
+/// array a record, or one record itself. Which, the first key tells: the document is one
+/// record unless that key is `records_key`. Other keys beside the records array are passed
+/// over with a warning.
+ReadOutcome read_json_records_or_record(LineReader& reader, std::string_view source_name,
+                                        std::string_view records_key, JsonRecordReader& records,
+                                        UnknownKeyWarnings& warnings);
+
 /// Reads JSON Lines, a record a line (blank lines are passed over). A line that is not one
 /// well-formed record is a bad record, and the next line starts afresh.
 ReadOutcome read_json_lines(LineReader& reader, std::string_view source_name,

@@ -1,0 +1,54 @@
+#pragma once
+// Readers for objects with their fingers: a JSON document holding one object or
+// {"objects": [...]}, or JSON Lines, an object a line. Like the grasp readers they stream:
+// each object goes to a visitor as soon as it has been read, and memory per object is its
+// own vertices and fingers. Errors name their place and JSON path:
+// `objects.json:3:18: $.objects[1].polygon[2][0]: must be a finite number`.
+//
+// The reader checks the input's shape and types only; whether the geometry makes an
+// object that rests and can be grasped is the core's place_object to say, worded with the
+// object's place (ObjectVisitor::on_object).
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "iglic/core/object.h"
+#include "iglic/io/grasp_reader.h"
+#include "iglic/io/streams.h"
+
+namespace iglic::io {
+
+enum class ObjectInputFormat { json, jsonl };
+
+/// The format to read `path` in ("-" is standard input): the one `named` names (json,
+/// jsonl) if given, else the one the extension names (.json; .jsonl or .ndjson). Empty when
+/// neither tells, with `why` saying what to give.
+std::optional<ObjectInputFormat> choose_object_input_format(
+    std::string_view path, const std::optional<std::string>& named, std::string& why);
+
+std::string_view object_input_format_name(ObjectInputFormat format);
+
+/// What a reader hands its objects to. Each on_ function returns false to stop reading.
+class ObjectVisitor {
+ public:
+  virtual ~ObjectVisitor() = default;
+  /// An object whose input is well formed. `place` names it in messages, position and
+  /// path: `objects.json:2:1: $.objects[0]`, `objects.jsonl:3: $`.
+  virtual bool on_object(const ObjectDescription& object, std::string_view place) = 0;
+  virtual bool on_record_error(const RecordError& error) = 0;
+  /// Something suspicious but harmless, such as an unknown key; once per key.
+  virtual void on_warning(std::string_view message) = 0;
+};
+
+/// Reads every object from `reader` in `format`, handing them to `visitor` in input order.
+/// `source_name` names the input in messages (a path, or `<stdin>`).
+ReadOutcome read_objects(LineReader& reader, ObjectInputFormat format,
+                         std::string_view source_name, ObjectVisitor& visitor);
+
+/// How messages name a refused object: `<place> (<name>): <the core's sentence>`, the name
+/// left out where the object has none.
+std::string describe_object_error(std::string_view place, const ObjectDescription& object,
+                                  const ObjectError& error);
+
+}  // namespace iglic::io
