@@ -59,8 +59,11 @@ TwoFingerAnalysis analyze_two_fingers(const PlacedObject& object, std::size_t a,
   grasp.summing_point = {object.contact_4.x, finger_1.point.y + lambda * std::sin(psi1)};
   const PlanarPoint q = grasp.summing_point;
   grasp.t2 = moment_arm(finger_2.point, psi2, q);
-  grasp.t3 = moment_arm(object.contact_3, kHalfPi, q);
-  grasp.t_g = moment_arm(object.centre_of_gravity, -kHalfPi, q);
+  // The support's normals and the weight are exactly vertical, so their moment arms are
+  // differences of x alone: t3 = x3 - x4 and t_g = x4 - x_g (q lies on x = x4). Through
+  // moment_arm, cos(pi/2) = 6e-17 times the height of q would put them an ulp off.
+  grasp.t3 = object.contact_3.x - q.x;
+  grasp.t_g = q.x - object.centre_of_gravity.x;
 
   // Eq. (1): W about q, moment arms in units of |t3| so that its rows have like sizes
   // (which leaves the null space as it is). t1 and t4 are zero but for rounding.
