@@ -54,6 +54,7 @@ add_library(iglic_core STATIC
   src/core/finger_feasibility.cc
   src/core/liftability.cc
   src/core/number_format.cc
+  src/core/object_analysis.cc
   src/core/object.cc
   src/core/outcome.cc
   src/core/polygon.cc
@@ -76,7 +77,10 @@ add_library(iglic_io STATIC
   src/io/atomic_file.cc
   src/io/chart_settings_reader.cc
   src/io/csv_table.cc
+  src/io/analysis_fields.cc
+  src/io/analysis_writer.cc
   src/io/explain.cc
+  src/io/explain_object.cc
   src/io/grasp_reader.cc
   src/io/grasp_record_reader.cc
   src/io/input_lines.cc
@@ -111,6 +115,7 @@ add_executable(iglic
   cli/angle_arguments.cc
   cli/chart_command.cc
   cli/chart_options.cc
+  cli/analyze_command.cc
   cli/classify_command.cc
   cli/image_output.cc
   cli/messages.cc

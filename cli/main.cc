@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "analyze_command.h"
 #include "angle_arguments.h"
 #include "chart_command.h"
 #include "classify_command.h"
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
     const std::vector<iglic::cli::Subcommand> subcommands{
         iglic::cli::add_classify_command(app),
         iglic::cli::add_plot_command(app),
+        iglic::cli::add_analyze_command(app),
         iglic::cli::add_chart_command(app),
     };
 

@@ -8,50 +8,10 @@
 #include "iglic/io/number_text.h"
 #include "iglic/io/record_fields.h"
 #include "iglic/io/text_quote.h"
+#include "text_escapes.h"
 
 namespace iglic::io {
 namespace {
-
-// RFC 4180: a cell with a comma, quote or line break goes in quotes, quotes doubled.
-void append_csv_text(std::string& out, std::string_view text) {
-  // Not find_first_of, which calls memchr once per character: the outcome of every row
-  // passes here.
-  const auto needs_quotes = [](char c) { return c == ',' || c == '"' || c == '\r' || c == '\n'; };
-  if (std::none_of(text.begin(), text.end(), needs_quotes)) {
-    out.append(text);
-    return;
-  }
-  out += '"';
-  for (const char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  out += '"';
-}
-
-// A JSON string. The readers only pass on valid UTF-8, so only quotes, backslashes and
-// control characters need escapes.
-void append_json_string(std::string& out, std::string_view text) {
-  out += '"';
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (byte < 0x20) {
-          out += "\\u00";
-          append_hex_digits(out, byte);
-        } else {
-          out += c;
-        }
-    }
-  }
-  out += '"';
-}
 
 // The values of a row, field by field: value(index) for the field kRecordFields[index],
 // index being a std::integral_constant (see for_each_record_field).

@@ -5,11 +5,19 @@
 #include <string>
 
 #include "iglic/core/liftability.h"
+#include "iglic/core/object_analysis.h"
 #include "iglic/io/grasp_reader.h"
 
 namespace iglic::io {
 
 /// Several lines of text ending in a newline; the last one is `outcome: <name>`.
 std::string explain_classification(const GraspInput& input, const LiftabilityResult& result);
+
+/// An object's analysis walked through: the support and the centre of gravity (7), the
+/// fingers, q and the moment arms, the warnings, and then, with two fingers, Fig. 5 as
+/// explain_classification walks it, or, with three fingers or more, the exact answers and
+/// the paper's rule. Ends in a newline; with two fingers the last line is
+/// `outcome: <name>`.
+std::string explain_object_analysis(const ObjectAnalysis& analysis);
 
 }  // namespace iglic::io

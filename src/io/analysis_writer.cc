@@ -1,0 +1,320 @@
+#include "iglic/io/analysis_writer.h"
+
+#include <string>
+#include <string_view>
+
+#include "iglic/core/number_format.h"
+#include "iglic/io/analysis_fields.h"
+#include "iglic/io/explain.h"
+#include "text_escapes.h"
+
+namespace iglic::io {
+namespace {
+
+// A finger as the lists name it: by its name, or its index from 0.
+std::string finger_text(const PlacedObject& object, std::size_t index) {
+  const std::string& name = object.fingers[index].name;
+  return name.empty() ? std::to_string(index) : name;
+}
+
+// The values of a row, field by field.
+struct AnalysisRow {
+  const ObjectAnalysis& analysis;
+  AnalysisValue value(const AnalysisField& field) const { return field.value(analysis); }
+};
+
+struct ErrorRow {
+  const RecordError& error;
+  AnalysisValue value(const AnalysisField& field) const { return field.error_row_value(error); }
+};
+
+// CSV: a point is two columns, a witness three, every other field one.
+void append_csv_header(std::string& out, bool error_column) {
+  bool first = true;
+  const auto column = [&](std::string_view name, std::string_view suffix) {
+    if (!first) out += ',';
+    first = false;
+    out.append(name).append(suffix);
+  };
+  for (const AnalysisField& field : kAnalysisFields) {
+    switch (field.kind) {
+      case AnalysisFieldKind::point:
+        column(field.name, "_x");
+        column(field.name, "_y");
+        break;
+      case AnalysisFieldKind::forces:
+        column(field.name, "_finger_forces");
+        column(field.name, "_c3");
+        column(field.name, "_c4");
+        break;
+      default: column(field.name, ""); break;
+    }
+  }
+  if (error_column) out.append(",").append(kErrorField);
+  out += '\n';
+}
+
+// The cell text of a list value.
+std::string csv_list(const AnalysisValue& value) {
+  std::string text;
+  if (value.kind == AnalysisValue::Kind::warnings) {
+    for (const ContactWarning& warning : value.analysis->warnings) {
+      if (!text.empty()) text.append("; ");
+      text.append(describe(warning));
+    }
+  } else if (value.kind == AnalysisValue::Kind::pairs) {
+    const PlacedObject& object = value.analysis->object;
+    for (const FingerPair& pair : value.analysis->fingers->rule.pairs) {
+      if (!text.empty()) text += ';';
+      text.append(finger_text(object, pair.first)).append("+");
+      text.append(finger_text(object, pair.second)).append(":");
+      text.append(outcome_name(outcome_of(pair.analysis)));
+    }
+  }
+  return text;
+}
+
+void append_csv_cells(std::string& out, const auto& row) {
+  bool first = true;
+  const auto separate = [&] {
+    if (!first) out += ',';
+    first = false;
+  };
+  for (const AnalysisField& field : kAnalysisFields) {
+    const AnalysisValue value = row.value(field);
+    const bool known = value.kind != AnalysisValue::Kind::unknown;
+    switch (field.kind) {
+      case AnalysisFieldKind::point:
+        separate();
+        if (known) append_number(out, value.point.x);
+        separate();
+        if (known) append_number(out, value.point.y);
+        continue;
+      case AnalysisFieldKind::forces:
+        separate();
+        if (known) {
+          for (std::size_t i = 0; i < value.forces->finger_forces.size(); ++i) {
+            if (i > 0) out += ';';
+            append_number(out, value.forces->finger_forces[i]);
+          }
+        }
+        separate();
+        if (known) append_number(out, value.forces->contact_3);
+        separate();
+        if (known) append_number(out, value.forces->contact_4);
+        continue;
+      default: break;
+    }
+    separate();
+    switch (value.kind) {
+      case AnalysisValue::Kind::unknown: break;
+      case AnalysisValue::Kind::number: append_number(out, value.number); break;
+      case AnalysisValue::Kind::text: append_csv_text(out, value.text); break;
+      case AnalysisValue::Kind::boolean: out.append(value.boolean ? "true" : "false"); break;
+      case AnalysisValue::Kind::point:
+      case AnalysisValue::Kind::forces: break;  // written above
+      case AnalysisValue::Kind::pairs:
+      case AnalysisValue::Kind::warnings: append_csv_text(out, csv_list(value)); break;
+    }
+  }
+}
+
+class CsvWriter : public AnalysisWriter {
+ public:
+  CsvWriter(OutputSink& sink, bool error_column) : sink_(sink), error_column_(error_column) {}
+  void begin() override { append_csv_header(sink_.buffer(), error_column_); }
+  void write(const ObjectAnalysis& analysis) override {
+    std::string& out = sink_.buffer();
+    append_csv_cells(out, AnalysisRow{analysis});
+    if (error_column_) out += ',';
+    out += '\n';
+    sink_.maybe_flush();
+  }
+  void write_error(const RecordError& error) override {
+    std::string& out = sink_.buffer();
+    append_csv_cells(out, ErrorRow{error});
+    if (error_column_) {
+      out += ',';
+      append_csv_text(out, error.message);
+    }
+    out += '\n';
+    sink_.maybe_flush();
+  }
+
+ private:
+  OutputSink& sink_;
+  bool error_column_;
+};
+
+void append_json_point(std::string& out, const PlanarPoint& point) {
+  out += '[';
+  append_number(out, point.x);
+  out += ',';
+  append_number(out, point.y);
+  out += ']';
+}
+
+void append_json_finger(std::string& out, const PlacedObject& object, std::size_t index) {
+  const std::string& name = object.fingers[index].name;
+  if (name.empty()) {
+    out.append(std::to_string(index));
+  } else {
+    append_json_string(out, name);
+  }
+}
+
+void append_json_value(std::string& out, const AnalysisValue& value) {
+  switch (value.kind) {
+    case AnalysisValue::Kind::unknown: out.append("null"); return;
+    case AnalysisValue::Kind::number: append_number(out, value.number); return;
+    case AnalysisValue::Kind::text: append_json_string(out, value.text); return;
+    case AnalysisValue::Kind::boolean: out.append(value.boolean ? "true" : "false"); return;
+    case AnalysisValue::Kind::point: append_json_point(out, value.point); return;
+    case AnalysisValue::Kind::forces: {
+      out.append("{\"finger_forces\":[");
+      for (std::size_t i = 0; i < value.forces->finger_forces.size(); ++i) {
+        if (i > 0) out += ',';
+        append_number(out, value.forces->finger_forces[i]);
+      }
+      out.append("],\"c3\":");
+      append_number(out, value.forces->contact_3);
+      out.append(",\"c4\":");
+      append_number(out, value.forces->contact_4);
+      out += '}';
+      return;
+    }
+    case AnalysisValue::Kind::pairs: {
+      const PlacedObject& object = value.analysis->object;
+      out += '[';
+      bool first = true;
+      for (const FingerPair& pair : value.analysis->fingers->rule.pairs) {
+        if (!first) out += ',';
+        first = false;
+        out.append("{\"fingers\":[");
+        append_json_finger(out, object, pair.first);
+        out += ',';
+        append_json_finger(out, object, pair.second);
+        out.append("],\"outcome\":");
+        append_json_string(out, outcome_name(outcome_of(pair.analysis)));
+        out += '}';
+      }
+      out += ']';
+      return;
+    }
+    case AnalysisValue::Kind::warnings: {
+      out += '[';
+      bool first = true;
+      for (const ContactWarning& warning : value.analysis->warnings) {
+        if (!first) out += ',';
+        first = false;
+        append_json_string(out, describe(warning));
+      }
+      out += ']';
+      return;
+    }
+  }
+}
+
+// The row as a JSON object, still open: a key per field.
+void append_json_fields(std::string& out, const auto& row) {
+  bool first = true;
+  for (const AnalysisField& field : kAnalysisFields) {
+    out.append(first ? "{\"" : ",\"").append(field.name).append("\":");
+    first = false;
+    append_json_value(out, row.value(field));
+  }
+}
+
+void append_json_record(std::string& out, const ObjectAnalysis& analysis) {
+  append_json_fields(out, AnalysisRow{analysis});
+  out += '}';
+}
+
+void append_json_error(std::string& out, const RecordError& error) {
+  append_json_fields(out, ErrorRow{error});
+  out.append(",\"").append(kErrorField).append("\":");
+  append_json_string(out, error.message);
+  out += '}';
+}
+
+class JsonLinesWriter : public AnalysisWriter {
+ public:
+  explicit JsonLinesWriter(OutputSink& sink) : sink_(sink) {}
+  void write(const ObjectAnalysis& analysis) override {
+    append_json_record(sink_.buffer(), analysis);
+    sink_.buffer() += '\n';
+    sink_.maybe_flush();
+  }
+  void write_error(const RecordError& error) override {
+    append_json_error(sink_.buffer(), error);
+    sink_.buffer() += '\n';
+    sink_.maybe_flush();
+  }
+
+ private:
+  OutputSink& sink_;
+};
+
+// {"analyses": [ ... ]}, one record a line, so it streams like the others.
+class JsonDocumentWriter : public AnalysisWriter {
+ public:
+  explicit JsonDocumentWriter(OutputSink& sink) : sink_(sink) {}
+  void begin() override { sink_.buffer().append("{\"analyses\": ["); }
+  void write(const ObjectAnalysis& analysis) override {
+    separate();
+    append_json_record(sink_.buffer(), analysis);
+    sink_.maybe_flush();
+  }
+  void write_error(const RecordError& error) override {
+    separate();
+    append_json_error(sink_.buffer(), error);
+    sink_.maybe_flush();
+  }
+  void end() override { sink_.buffer().append(first_ ? "]}\n" : "\n]}\n"); }
+
+ private:
+  void separate() {
+    sink_.buffer().append(first_ ? "\n" : ",\n");
+    first_ = false;
+  }
+  OutputSink& sink_;
+  bool first_{true};
+};
+
+class TextWriter : public AnalysisWriter {
+ public:
+  explicit TextWriter(OutputSink& sink) : sink_(sink) {}
+  void write(const ObjectAnalysis& analysis) override {
+    separate();
+    sink_.buffer().append(explain_object_analysis(analysis));
+    sink_.maybe_flush();
+  }
+  void write_error(const RecordError& error) override {
+    separate();
+    sink_.buffer().append("error: " + error.message + "\noutcome: error\n");
+    sink_.maybe_flush();
+  }
+
+ private:
+  void separate() {
+    if (!first_) sink_.buffer() += '\n';
+    first_ = false;
+  }
+  OutputSink& sink_;
+  bool first_{true};
+};
+
+}  // namespace
+
+std::unique_ptr<AnalysisWriter> make_analysis_writer(OutputFormat format, OutputSink& sink,
+                                                     bool error_column) {
+  switch (format) {
+    case OutputFormat::text: return std::make_unique<TextWriter>(sink);
+    case OutputFormat::csv: return std::make_unique<CsvWriter>(sink, error_column);
+    case OutputFormat::jsonl: return std::make_unique<JsonLinesWriter>(sink);
+    case OutputFormat::json: return std::make_unique<JsonDocumentWriter>(sink);
+  }
+  return nullptr;
+}
+
+}  // namespace iglic::io

@@ -1,0 +1,34 @@
+#pragma once
+// Writers for analyze's results: CSV, JSON Lines, a JSON document {"analyses": [...]} and
+// explained text. CSV and JSON carry the fields of iglic/io/analysis_fields.h in its order
+// (and `error` for objects that could not be analysed, with --keep-going). Unknown values
+// are empty CSV cells or JSON nulls; numbers are the shortest text that reads back to the
+// same double, as classify writes them.
+
+#include <memory>
+
+#include "iglic/core/object_analysis.h"
+#include "iglic/io/grasp_reader.h"
+#include "iglic/io/result_writer.h"
+#include "iglic/io/streams.h"
+
+namespace iglic::io {
+
+class AnalysisWriter {
+ public:
+  virtual ~AnalysisWriter() = default;
+  /// Before the first record (a CSV header, the opening of a JSON document).
+  virtual void begin() {}
+  virtual void write(const ObjectAnalysis& analysis) = 0;
+  /// An object that could not be read or placed: outcome `error` and its message.
+  virtual void write_error(const RecordError& error) = 0;
+  /// After the last record, also when the run stops early, so a JSON document is closed.
+  virtual void end() {}
+};
+
+/// A writer appending to `sink`. `error_column` adds the CSV column `error` (used with
+/// --keep-going, where rows may carry errors).
+std::unique_ptr<AnalysisWriter> make_analysis_writer(OutputFormat format, OutputSink& sink,
+                                                     bool error_column);
+
+}  // namespace iglic::io
