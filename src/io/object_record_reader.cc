@@ -41,14 +41,14 @@ void ObjectJsonReader::begin_record(const JsonPosition& position) {
   polygon_ = false;
   fingers_ = false;
   cg_ = {};
-  error_.clear();
+  error_place_.clear();
+  error_requirement_.clear();
   record_position_ = position;
 }
 
 void ObjectJsonReader::refuse(const JsonPath& path, const JsonPosition& position,
                               std::string_view requirement) {
-  if (!error_.empty()) return;
-  fail(position.text() + ": " + path.text() + ": " + std::string(requirement));
+  fail(position.text() + ": " + path.text(), std::string(requirement));
 }
 
 void ObjectJsonReader::coordinate(PointInput& point, const JsonScalar& scalar,
@@ -220,14 +220,20 @@ void ObjectJsonReader::finish_finger(const JsonPath& path, const JsonPosition& p
 
 void ObjectJsonReader::end_record(const JsonPath& path, const JsonPosition&) {
   place_ = record_position_.text() + ": " + path.text();
-  if (!polygon_) fail(place_ + ": missing polygon");
-  if (!fingers_) fail(place_ + ": missing fingers");
+  if (!polygon_) fail(place_, "missing polygon");
+  if (!fingers_) fail(place_, "missing fingers");
 }
 
 bool ObjectJsonReader::hand_over() {
-  if (!error_.empty()) {
+  if (!error_place_.empty()) {
+    // `<position>: <path> (<name>): <what is wrong>`, as the core's refusals are worded
+    // (describe_object_error); a fault of the stream's carries its own place whole.
     RecordError error;
-    error.message = error_;
+    error.message = error_place_;
+    if (!error_requirement_.empty()) {
+      if (!object_.name.empty()) error.message.append(" (").append(object_.name).append(")");
+      error.message.append(": ").append(error_requirement_);
+    }
     if (!object_.name.empty()) error.name = object_.name;
     return visitor_.on_record_error(error);
   }

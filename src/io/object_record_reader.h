@@ -29,7 +29,7 @@ class ObjectJsonReader final : public JsonRecordReader {
                            const JsonPosition& position) override;
   void end_container(JsonContainer container, const JsonPath& path,
                      const JsonPosition& position) override;
-  void fault(std::string message) override { fail(std::move(message)); }
+  void fault(std::string message) override { fail(std::move(message), {}); }
   void end_record(const JsonPath& path, const JsonPosition& position) override;
   bool hand_over() override;
   bool hand_over_unreadable(std::string message) override;
@@ -52,8 +52,12 @@ class ObjectJsonReader final : public JsonRecordReader {
     PointInput point_input{};
   };
 
-  void fail(std::string message) {
-    if (error_.empty()) error_ = std::move(message);
+  // The record's first error: its place (position and path) and what is wrong, kept apart
+  // so that the object's name, which may come later in the record, can go between them.
+  void fail(std::string place, std::string requirement) {
+    if (!error_place_.empty()) return;
+    error_place_ = std::move(place);
+    error_requirement_ = std::move(requirement);
   }
   // Makes the record bad for the value at `path`: `<position>: <path>: <requirement>`.
   void refuse(const JsonPath& path, const JsonPosition& position, std::string_view requirement);
@@ -77,7 +81,8 @@ class ObjectJsonReader final : public JsonRecordReader {
   FingerInput finger_{};
   JsonPosition record_position_{};
   std::string place_{};
-  std::string error_{};
+  std::string error_place_{};
+  std::string error_requirement_{};
 };
 
 }  // namespace iglic::io

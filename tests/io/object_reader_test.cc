@@ -133,6 +133,13 @@ TEST(ObjectReader, RefusalsNamePositionAndPath) {
             "in:1:50: $.rest_on_edge: must be an edge index, an integer from 0");
 }
 
+// A shape refusal names the object too, once its name has been read, wherever it stands.
+TEST(ObjectReader, ShapeRefusalsNameTheObject) {
+  EXPECT_EQ(error_of(R"({"polygon": [1], "name": "plate", "fingers": []})"),
+            "in:1:16: $.polygon[0] (plate): must be a vertex [x, y]");
+  EXPECT_EQ(error_of(R"({"name": "plate", "fingers": []})"), "in:1:2: $ (plate): missing polygon");
+}
+
 TEST(ObjectReader, FingerRefusals) {
   const auto finger = [](const std::string& f) {
     return error_of(R"({"polygon": [], "fingers": [{}, )" + f + "]}");
