@@ -87,6 +87,7 @@ add_library(iglic_io STATIC
   src/io/json_stream.cc
   src/io/number_text.cc
   src/io/object_record_reader.cc
+  src/io/object_sniffing.cc
   src/io/record_fields.cc
   src/io/result_writer.cc
   src/io/streams.cc

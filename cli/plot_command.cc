@@ -7,7 +7,9 @@
 #include "chart_options.h"
 #include "exit_status.h"
 #include "iglic/figure/chart_figure.h"
+#include "iglic/core/object_analysis.h"
 #include "iglic/io/grasp_reader.h"
+#include "iglic/io/object_reader.h"
 #include "iglic/io/streams.h"
 #include "image_output.h"
 #include "messages.h"
@@ -22,6 +24,7 @@ struct PlotOptions {
   ImageOutputOptions image{};
   ChartContentOptions content{};
   bool keep_going{false};
+  bool objects{false};  ///< Read objects, whatever the content looks like.
 };
 
 // Adds each grasp to the chart as it is read; bad records follow classify's policy.
@@ -48,6 +51,48 @@ class ChartingVisitor : public io::GraspVisitor {
   figure::ChartBuilder& builder_;
   bool keep_going_;
   bool had_bad_record_{false};
+};
+
+// Puts each two-finger object's grasp on the chart, named after its object. What the
+// chart cannot show is passed over with a warning: three fingers or more (analyze answers
+// those exactly) and two fingers that do not oppose. Bad objects are bad records.
+class ObjectChartingVisitor : public io::ObjectVisitor {
+ public:
+  ObjectChartingVisitor(figure::ChartBuilder& builder, ChartingVisitor& records)
+      : builder_(builder), records_(records) {}
+
+  bool on_object(const ObjectDescription& object, std::string_view place) override {
+    std::variant<PlacedObject, ObjectError> placed = place_object(object);
+    if (const auto* error = std::get_if<ObjectError>(&placed)) {
+      io::RecordError record_error;
+      record_error.message = io::describe_object_error(place, object, *error);
+      return records_.on_record_error(record_error);
+    }
+    const PlacedObject& placed_object = std::get<PlacedObject>(placed);
+    const std::string label =
+        std::string(place) + (object.name.empty() ? "" : " (" + object.name + ")");
+    if (placed_object.fingers.size() != 2) {
+      print_warning(label + ": " + std::to_string(placed_object.fingers.size()) +
+                    " fingers: the chart shows two-finger grasps, so it is left off (iglic "
+                    "analyze answers it exactly)");
+      return true;
+    }
+    const TwoFingerAnalysis analysis = analyze_two_fingers(placed_object, 0, 1);
+    if (const auto* reason = std::get_if<FingersDoNotOppose>(&analysis)) {
+      print_warning(label + ": " + describe(*reason) + "; it has no point on the chart");
+      return true;
+    }
+    builder_.add_grasp(object.name, std::get<TwoFingerGrasp>(analysis).configuration);
+    return true;
+  }
+  bool on_record_error(const io::RecordError& error) override {
+    return records_.on_record_error(error);
+  }
+  void on_warning(std::string_view message) override { records_.on_warning(message); }
+
+ private:
+  figure::ChartBuilder& builder_;
+  ChartingVisitor& records_;
 };
 
 // "samples/fig7.json" -> "fig7.json".
@@ -99,7 +144,19 @@ int run_plot(const PlotOptions& options) {
   figure::ChartBuilder builder;
   ChartingVisitor visitor(builder, options.keep_going);
   io::LineReader reader(input.fd());
-  const io::ReadOutcome outcome = io::read_grasps(reader, *input_format, input.name(), visitor);
+  // Objects are recognised by their keys (docs/objects.md, "Plotting objects").
+  const bool objects = *input_format != io::InputFormat::csv &&
+                       (options.objects || io::input_holds_objects(input.fd()));
+  io::ReadOutcome outcome;
+  if (objects) {
+    ObjectChartingVisitor object_visitor(builder, visitor);
+    outcome = io::read_objects(reader,
+                               *input_format == io::InputFormat::json ? io::ObjectInputFormat::json
+                                                                      : io::ObjectInputFormat::jsonl,
+                               input.name(), object_visitor);
+  } else {
+    outcome = io::read_grasps(reader, *input_format, input.name(), visitor);
+  }
   switch (outcome.kind) {
     case io::ReadOutcome::Kind::finished:
     case io::ReadOutcome::Kind::stopped:
@@ -164,7 +221,8 @@ Subcommand add_plot_command(CLI::App& app) {
   command.add_option("GRASPS", options->input,
                      "CSV, JSON Lines or {\"grasps\": [...]} JSON file of grasps (- for "
                      "standard input with --input-format); a JSON document may also carry "
-                     "\"title\", \"ratios\" and \"units\"")
+                     "\"title\", \"ratios\" and \"units\". Or a file of two-finger objects "
+                     "(docs/objects.md)")
       ->required();
   command.add_option("--input-format", options->input_format,
                      "Input format when the extension does not tell")
@@ -175,6 +233,10 @@ Subcommand add_plot_command(CLI::App& app) {
   command.add_flag("--shade", options->content.shade,
                    "When every grasp on the chart has the same ratio: shade region B4 below its "
                    "curve C and say whether B3 holds");
+  command.add_flag("--objects", options->objects,
+                   "Read GRASPS as objects with two fingers, each grasp named after its object "
+                   "(a file of objects is recognised by its keys; standard input through a "
+                   "pipe needs this)");
   command.add_flag("--keep-going", options->keep_going,
                    "Draw the chart of the good records even if some are bad (the exit status "
                    "is still 2)");
@@ -182,6 +244,7 @@ Subcommand add_plot_command(CLI::App& app) {
       "Examples:\n"
       "  iglic plot samples/fig7.json -o fig7.png\n"
       "  iglic plot samples/paper-grasps.csv -o grasps.svg --degrees\n"
+      "  iglic plot samples/objects.json -o objects.png\n"
       "  generate-grasps | iglic plot - --input-format csv -o chart.pdf\n"
       "\n"
       "Markers: jam square, break3 left-pointing triangle (contact 3, the left one, breaks),\n"

@@ -46,6 +46,13 @@ class ObjectVisitor {
 ReadOutcome read_objects(LineReader& reader, ObjectInputFormat format,
                          std::string_view source_name, ObjectVisitor& visitor);
 
+/// True when the JSON or JSON Lines input at `fd`, a file that can be read from any offset,
+/// holds objects rather than grasps: the first object's first key that only one of the two
+/// has is an object's (`objects`, `polygon`, `fingers`, `cg`, `rest_on_edge`). Looks at
+/// the first 64 KiB without moving the file's offset; false for a pipe, or when nothing
+/// there tells.
+bool input_holds_objects(int fd);
+
 /// How messages name a refused object: `<place> (<name>): <the core's sentence>`, the name
 /// left out where the object has none.
 std::string describe_object_error(std::string_view place, const ObjectDescription& object,
