@@ -5,7 +5,9 @@
 #
 # The set: every sample and every bad-input corpus file, classified in every output format
 # and plotted; a generated grid of 10,780 grasps across and on the chart's boundaries; the
-# paper's figures and the bare chart in PNG, SVG and PDF; and the grid's output read back.
+# paper's figures and the bare chart in PNG, SVG and PDF; the grid's output read back; and,
+# after all of those so that their runs keep their numbers, the objects: the sample
+# analysed in every format and plotted, and the object corpus (tests/bad_inputs/objects/).
 #
 # Usage: scripts/record-outputs.sh IGLIC_BINARY OUTPUT_DIRECTORY
 # Used by scripts/check-build-determinism.sh and by the golden test (tests/golden/).
@@ -52,9 +54,11 @@ run() {
 
 # Inputs are named relative to the source tree, as messages quote them.
 for input in samples/*.csv samples/*.json "$scratch/grid.csv"; do
+  case $input in samples/objects*.json) continue ;; esac  # objects: analysed below
   for format in csv jsonl json text; do run classify --input "$input" --format "$format"; done
 done
 for input in tests/bad_inputs/*; do
+  [ -f "$input" ] || continue  # tests/bad_inputs/objects/: analysed below
   run classify --input "$input"
   run classify --input "$input" --keep-going
   run classify --input "$input" --keep-going --format jsonl
@@ -82,3 +86,11 @@ run plot "$scratch/grid.csv" -o @IMAGE.png
 run plot "$scratch/grid.csv" -o @IMAGE.svg
 run plot "samples/fig7.json" --shade -o @IMAGE.png
 run plot "samples/fig7.json" -o @IMAGE.png --title ""
+
+# Objects.
+for format in jsonl json csv text; do run analyze samples/objects.json --format "$format"; done
+run plot samples/objects.json -o @IMAGE.svg
+for input in tests/bad_inputs/objects/*; do
+  run analyze "$input" --format jsonl
+  run analyze "$input" --keep-going --format csv
+done

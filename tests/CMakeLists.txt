@@ -67,10 +67,13 @@ iglic_add_test(render_tests
 # specified by their private headers.
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 iglic_add_test(cli_tests
-  SOURCES cli/bad_input_corpus_test.cc
+  SOURCES cli/analyze_command_test.cc
+          cli/bad_input_corpus_test.cc
           cli/classify_command_test.cc
+          cli/object_corpus_test.cc
           cli/output_safety_test.cc
-  LINKS iglic_io iglic_test_support)
+  # nlohmann-json reads analyze's output back, independently of iglic's own readers.
+  LINKS iglic_io iglic_test_support nlohmann_json::nlohmann_json)
 iglic_add_test(plot_tests
   SOURCES cli/plot_command_test.cc
   LINKS iglic_test_support)

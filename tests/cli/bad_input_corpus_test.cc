@@ -170,7 +170,8 @@ TEST(BadInputCorpus, TableListsEveryFile) {
   std::set<std::string> present;
   for (const auto& entry :
        std::filesystem::directory_iterator(source_root() + "/tests/bad_inputs")) {
-    present.insert(entry.path().filename().string());
+    // objects/ is the object corpus, with its own table (object_corpus_test.cc).
+    if (entry.is_regular_file()) present.insert(entry.path().filename().string());
   }
   EXPECT_EQ(listed, present);
   EXPECT_GE(present.size(), 40u);
