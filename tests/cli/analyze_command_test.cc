@@ -256,5 +256,22 @@ TEST(PlotObjects, DrawsEachTwoFingerObject) {
   EXPECT_EQ(piped.exit_status, 0) << piped.standard_error;
 }
 
+
+// The README's example works verbatim: its command, run in the source tree with this
+// build's binary, prints the block that follows it.
+TEST(AnalyzeReadme, PastedExampleWorksVerbatim) {
+  const std::string readme = read_file(source_root() + "/README.md");
+  const std::string command = "iglic analyze samples/objects.json --format csv | cut -d, -f1,6,12,13";
+  const std::size_t at = readme.find(command);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t block = readme.find("```\n", readme.find("```\n", at) + 4) + 4;
+  const std::string expected = readme.substr(block, readme.find("```", block) - block);
+  std::string output;
+  ASSERT_EQ(run_shell("cd '" + source_root() + "' && '" + IGLIC_BINARY + "'" + command.substr(5),
+                      output),
+            0);
+  EXPECT_EQ(output, expected);
+}
+
 }  // namespace
 }  // namespace iglic::testing
