@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 build=build/fuzz
-targets=(fuzz_number_text fuzz_csv_reader fuzz_jsonl_reader fuzz_json_reader)
+targets=(fuzz_number_text fuzz_csv_reader fuzz_jsonl_reader fuzz_json_reader fuzz_object_reader)
 
 CC=clang CXX=clang++ cmake -S . -B "$build" -DIGLIC_FUZZ=ON -DIGLIC_BUILD_TESTS=OFF \
   -DIGLIC_WARNINGS_AS_ERRORS=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -1,5 +1,6 @@
 # libFuzzer targets for everything that reads user text: the angle and number syntax and
-# the CSV, JSON Lines and JSON readers (with the result writers behind them).
+# the CSV, JSON Lines and JSON readers (with the result writers behind them), and the
+# object reader with the core's placing and analysis and the analysis writers behind it.
 # Configure a separate build with clang:
 #   CC=clang CXX=clang++ cmake -S . -B build/fuzz -DIGLIC_FUZZ=ON -DIGLIC_BUILD_TESTS=OFF
 # and run them with scripts/fuzz.sh. Seed inputs are in corpus/<target>/.
@@ -35,3 +36,4 @@ iglic_add_fuzz_target(fuzz_number_text fuzz_number_text.cc)
 iglic_add_fuzz_target(fuzz_csv_reader fuzz_csv_reader.cc)
 iglic_add_fuzz_target(fuzz_jsonl_reader fuzz_jsonl_reader.cc)
 iglic_add_fuzz_target(fuzz_json_reader fuzz_json_reader.cc)
+iglic_add_fuzz_target(fuzz_object_reader fuzz_object_reader.cc)
