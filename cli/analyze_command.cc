@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "exit_status.h"
+#include "iglic/core/number_format.h"
 #include "iglic/core/object_analysis.h"
 #include "iglic/io/analysis_writer.h"
 #include "iglic/io/object_reader.h"
@@ -72,7 +73,7 @@ io::OutputFormat default_output_format(io::ObjectInputFormat format) {
 
 int run_analyze(const AnalyzeOptions& options) {
   if (!(options.vertex_margin >= 0 && options.vertex_margin < 0.5)) {
-    print_error("--vertex-margin: " + std::to_string(options.vertex_margin) +
+    print_error("--vertex-margin: " + rounded_number(options.vertex_margin, 7) +
                 " must lie in [0, 0.5), a fraction of the edge's length");
     return kUsageError;
   }

@@ -122,7 +122,10 @@ TEST(AnalyzeSamples, WarningsNameTheFinger) {
   const ProcessResult narrow = run_iglic(
       {"analyze", "samples/objects.json", "--format", "jsonl", "--vertex-margin", "0.01"});
   EXPECT_TRUE(record_named(records_of(narrow), "block-near-vertex")["warnings"].empty());
-  EXPECT_EQ(run_iglic({"analyze", "samples/objects.json", "--vertex-margin", "0.7"}).exit_status, 1);
+  const ProcessResult wide = run_iglic({"analyze", "samples/objects.json", "--vertex-margin", "0.7"});
+  EXPECT_EQ(wide.exit_status, 1);
+  EXPECT_EQ(wide.standard_error,
+            "iglic: --vertex-margin: 0.7 must lie in [0, 0.5), a fraction of the edge's length\n");
 }
 
 // The fields, in the documented order, in JSON and as CSV columns (points as _x and _y).
