@@ -237,12 +237,15 @@ TEST(AnalyzeLargeObject, HundredThousandVertices) {
     append_number(text, 10 * std::sin(angle));
     text += ']';
   }
-  text += R"(], "fingers": [{"edge": 2, "at": 0.5}, {"edge": 50000, "at": 0.5}]})";
+  // After the turn onto edge 0, edge 20000 is on the right above the middle, 75000 on the left.
+  text += R"(], "fingers": [{"edge": 20000, "at": 0.5}, {"edge": 75000, "at": 0.5}]})";
   const ProcessResult result = run_iglic({"analyze", "-", "--input-format", "json"}, text);
   EXPECT_EQ(result.exit_status, 0) << result.standard_error;
   const json analysis = json::parse(result.standard_output)["analyses"][0];
   EXPECT_EQ(analysis["name"], "many");
-  EXPECT_TRUE(analysis["outcome"].is_string()) << analysis;
+  EXPECT_EQ(analysis["finger1"], 0);
+  EXPECT_EQ(analysis["finger2"], 1);
+  EXPECT_EQ(analysis["outcome"], "break4") << analysis;
 }
 
 // plot takes a file of objects, recognised by its keys: each two-finger grasp on the chart
