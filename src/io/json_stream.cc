@@ -137,7 +137,11 @@ class StreamHandler : public nlohmann::json_sax<Json> {
     // A number too large for a double (id 406, "[json.exception.out_of_range.406] number
     // overflow parsing '1e400'") is a bad value, worded as the CSV reader words it.
     if (exception.id == 406) {
-      if (key_value_expected_) invalid_message_.append(path().text()).append(": ");
+      // The number is a key's value, or the next element of the array being read.
+      const bool in_array = depth_ > 0 && skip_depth_ == 0 &&
+                            frames_[depth_ - 1].container == JsonContainer::array;
+      if (!key_value_expected_ && in_array) begin_value();
+      if (key_value_expected_ || in_array) invalid_message_.append(path().text()).append(": ");
       invalid_message_.append(
           describe_number_error(last_token, NumberTextError::out_of_range, false));
       return false;

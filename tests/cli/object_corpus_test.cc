@@ -31,7 +31,7 @@ const ObjectCase kCases[] = {
     {"zero-length-edge.json", 2,
      R"(zero-length-edge\.json:1:2: \$ \(repeated-vertex\): edge 1 has no length)"},
     {"huge-coordinate.json", 2,
-     R"(huge-coordinate\.json:1:44: "1e400" is out of the range of a finite double)"},
+     R"(huge-coordinate\.json:1:44: \$\.polygon\[1\]\[0\]: "1e400" is out of the range of a finite double)"},
     // Either orientation is a polygon: clockwise is valid.
     {"clockwise.json", 0, "^$"},
     // Resting.

@@ -197,6 +197,10 @@ TEST(ObjectReader, DocumentRefusals) {
             "in: $ has no \"objects\" array (write {\"objects\": []} for none)");
   EXPECT_EQ(error_of("{\"polygon\": [}\n", ObjectInputFormat::jsonl).substr(0, 23),
             "in:1:14: invalid JSON: ");
+  // A number too large for a double cannot be a finite coordinate: named by its path.
+  EXPECT_EQ(read_text(R"({"polygon": [[0, 0], [1e400, 0]], "fingers": []})",
+                      ObjectInputFormat::json).outcome.message,
+            "in:1:29: $.polygon[1][0]: \"1e400\" is out of the range of a finite double");
   EXPECT_EQ(error_of(R"({"polygon": [], "polygon": [], "fingers": []})"),
             "in:1:26: $.polygon appears twice");
 }
