@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
         "Examples:\n"
         "  iglic classify --psi1 pi --psi2 -pi/4 --ratio -0.75 --tg-ratio -0.5\n"
         "  iglic classify --input samples/paper-grasps.csv\n"
+        "  iglic analyze samples/objects.json --format text\n"
         "\n"
         + std::string(iglic::cli::kExitStatusHelp));
 
