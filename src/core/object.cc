@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 #include "iglic/core/angles.h"
 #include "iglic/core/number_format.h"
@@ -12,15 +13,16 @@ namespace {
 
 bool is_finite(PlanarPoint p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
-// The turn of `angle` radians counter-clockwise about `centre`.
+// The turn of `angle` radians counter-clockwise about `centre`, applied through its cosine
+// and sine.
 struct Turn {
   PlanarPoint centre{};
   double angle{};
+  double c{1.0};
+  double s{0.0};
 
   PlanarPoint operator()(PlanarPoint p) const {
     if (angle == 0.0) return p;
-    const double c = std::cos(angle);
-    const double s = std::sin(angle);
     const double dx = p.x - centre.x;
     const double dy = p.y - centre.y;
     return {centre.x + c * dx - s * dy, centre.y + s * dx + c * dy};
@@ -107,9 +109,20 @@ std::variant<PlacedObject, ObjectError> place_object(const ObjectDescription& ob
     // An edge of the convex hull has every vertex on the object's side of its line.
     const auto [vertex, beyond] = overhang(object.polygon, k);
     if (beyond > placed.reach) return RestEdgeNotOnHull{k, vertex, beyond};
-    // Turn the edge's inward normal to point straight up, +y.
+    // Turn the edge's inward normal n = (cos phi, sin phi) to point straight up, +y: by
+    // pi/2 - phi, whose cosine is n_y and sine n_x. Taken from the edge's own direction
+    // rather than through cos and sin of the angle, an axis-aligned edge turns exactly
+    // (cos(pi/2) would leave 6e-17 in every turned coordinate).
+    const Segment edge = polygon_edge(object.polygon, k);
+    const double dx = edge.end.x - edge.start.x;
+    const double dy = edge.end.y - edge.start.y;
+    const double length = std::hypot(dx, dy);
+    const double sense = orientation(object.polygon) == Orientation::counter_clockwise ? 1 : -1;
+    const double normal_x = -sense * dy / length;
+    const double normal_y = sense * dx / length;
     turn = {object.polygon.vertices[k],
-            normalize_to_minus_pi_pi(kHalfPi - inward_normal_angle(object.polygon, k))};
+            normalize_to_minus_pi_pi(kHalfPi - inward_normal_angle(object.polygon, k)),
+            normal_y, normal_x};
     std::transform(placed.polygon.vertices.begin(), placed.polygon.vertices.end(),
                    placed.polygon.vertices.begin(), turn);
   }
@@ -124,8 +137,8 @@ std::variant<PlacedObject, ObjectError> place_object(const ObjectDescription& ob
   placed.support_height =
       std::min_element(v.begin(), v.end(), [](PlanarPoint a, PlanarPoint b) { return a.y < b.y; })
           ->y;
-  double x3 = INFINITY;
-  double x4 = -INFINITY;
+  double x3 = std::numeric_limits<double>::infinity();
+  double x4 = -std::numeric_limits<double>::infinity();
   for (const PlanarPoint p : v) {
     if (p.y > placed.support_height + placed.reach) continue;
     x3 = std::min(x3, p.x);

@@ -58,7 +58,8 @@ TwoFingerAnalysis analyze_two_fingers(const PlacedObject& object, std::size_t a,
   const double lambda = (object.contact_4.x - finger_1.point.x) / std::cos(psi1);
   grasp.summing_point = {object.contact_4.x, finger_1.point.y + lambda * std::sin(psi1)};
   const PlanarPoint q = grasp.summing_point;
-  grasp.t2 = moment_arm(finger_2.point, psi2, q);
+  // + 0.0 turns a negative zero (a finger level with q) into zero, as a reader expects.
+  grasp.t2 = moment_arm(finger_2.point, psi2, q) + 0.0;
   // The support's normals and the weight are exactly vertical, so their moment arms are
   // differences of x alone: t3 = x3 - x4 and t_g = x4 - x_g (q lies on x = x4). Through
   // moment_arm, cos(pi/2) = 6e-17 times the height of q would put them an ulp off.
@@ -83,7 +84,8 @@ TwoFingerAnalysis analyze_two_fingers(const PlacedObject& object, std::size_t a,
   grasp.n23 = direction(2);
   grasp.n24 = direction(3);
 
-  grasp.configuration = {psi1, psi2, grasp.t2 / grasp.t3, grasp.t_g / grasp.t3};
+  // + 0.0 as for t2: t2 = 0 over t3 < 0 would give a ratio of -0.
+  grasp.configuration = {psi1, psi2, grasp.t2 / grasp.t3 + 0.0, grasp.t_g / grasp.t3};
   assert(!grasp_configuration_error(grasp.configuration));
   grasp.result = classify(grasp.configuration);
   return grasp;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/object_fixtures.h"
 #include "iglic/core/angles.h"
@@ -97,6 +98,24 @@ TEST(PlaceObject, RestOnEdgeTurnsTheObject) {
   EXPECT_NEAR(object.fingers[1].point.x, 5.0, kExact);  // the old top, now the right side
   EXPECT_NEAR(object.fingers[1].point.y, 0.75, kExact);
   EXPECT_NEAR(object.fingers[1].normal_angle, kPi, kExact);
+}
+
+// Resting on an axis-aligned edge turns the object exactly: every turned coordinate is
+// what it is on paper, with no 6e-17 left over from cos(pi/2).
+TEST(PlaceObject, RestOnAnAxisAlignedEdgeTurnsExactly) {
+  ObjectDescription block = test::rectangle();
+  block.rest_on_edge = 1;
+  block.fingers = {{EdgePosition{0, 0.5}, "", std::nullopt},
+                   {EdgePosition{2, 0.5}, "", std::nullopt}};
+  const PlacedObject object = placed(block);
+  const std::vector<PlanarPoint> expected{{3, 3}, {3, 0}, {5, 0}, {5, 3}};
+  ASSERT_EQ(object.polygon.vertices.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(object.polygon.vertices[i].x, expected[i].x) << "vertex " << i;
+    EXPECT_EQ(object.polygon.vertices[i].y, expected[i].y) << "vertex " << i;
+  }
+  EXPECT_EQ(object.centre_of_gravity.x, 4.0);
+  EXPECT_EQ(object.centre_of_gravity.y, 1.5);
 }
 
 // A polygon that polygon_error refuses is refused as a PolygonError.

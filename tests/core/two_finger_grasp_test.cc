@@ -61,6 +61,18 @@ TEST(TwoFingerGrasp, HandComputedRectangle) {
   EXPECT_NEAR(*grasp.result.c2_star, 1.5, kExact);  // -c40/n24 = 0.5 / (1/3)
 }
 
+// Fingers level with each other give t2 = 0 and a ratio of 0, never -0: a reader of
+// "-0" would look for a meaning it does not have.
+TEST(TwoFingerGrasp, LevelFingersGiveAPositiveZeroArm) {
+  ObjectDescription block = test::rectangle();
+  block.fingers = {{EdgePosition{1, 0.5}, "", std::nullopt},
+                   {EdgePosition{3, 0.5}, "", std::nullopt}};
+  const TwoFingerGrasp grasp = grasp_of(block);
+  EXPECT_EQ(grasp.t2, 0.0);
+  EXPECT_FALSE(std::signbit(grasp.t2));
+  EXPECT_FALSE(std::signbit(grasp.configuration.ratio));
+}
+
 // The trapezoid at the middles of its slanted sides: n1 = (-2, -1)/sqrt 5 from (3.5, 1)
 // meets x = 4 at q = (4, 1.25); n2 = (2, -1)/sqrt 5 at (0.5, 1) gives t2 = 4/sqrt 5; with
 // t3 = -4 the ratio is -1/sqrt 5, and the symmetric squeeze jams.
