@@ -51,32 +51,64 @@ double segment_distance(const Segment& a, const Segment& b) {
                    nearest_point_on_segment(b, a.end).distance});
 }
 
-double signed_area(const Polygon& polygon) {
-  // Shoelace about vertex 0, so that a far-away polygon keeps its digits.
+namespace {
+
+// Twice the signed area and the first moments of area, about vertex 0 and in units of
+// `unit` (a length of the polygon's own size, within a factor of 2): the shoelace over the triangles
+// (v0, vi, vi+1). Summed in the polygon's own unit, the products stay near 1 whatever
+// the coordinates' unit, so that neither a polygon 1e-150 across (whose area underflows)
+// nor one 1e160 across (whose area overflows) loses its area, and a far-away polygon
+// keeps its digits.
+struct UnitAreaSums {
+  double unit{1.0};
+  double twice_area{};  ///< In unit^2.
+  double moment_x{};    ///< 6 times the first moment about x = v0.x, in unit^3.
+  double moment_y{};
+};
+
+UnitAreaSums unit_area_sums(const Polygon& polygon) {
   const std::vector<PlanarPoint>& v = polygon.vertices;
-  double twice_area = 0.0;
-  for (std::size_t i = 1; i + 1 < v.size(); ++i) twice_area += cross_product(v[0], v[i], v[i + 1]);
-  return 0.5 * twice_area;
+  UnitAreaSums sums;
+  // The power of two nearest below the polygon's size: dividing by it is exact, so a
+  // polygon whose area and centroid are exact in its coordinates keeps them exact.
+  const double size = bounding_size(polygon);
+  if (size > 0.0 && std::isfinite(size)) sums.unit = std::ldexp(1.0, std::ilogb(size));
+  const auto offset = [&](std::size_t i) {
+    return PlanarPoint{(v[i].x - v[0].x) / sums.unit, (v[i].y - v[0].y) / sums.unit};
+  };
+  for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+    const PlanarPoint a = offset(i);
+    const PlanarPoint b = offset(i + 1);
+    const double weight = a.x * b.y - a.y * b.x;
+    sums.twice_area += weight;
+    sums.moment_x += weight * (a.x + b.x);
+    sums.moment_y += weight * (a.y + b.y);
+  }
+  return sums;
 }
 
+}  // namespace
+
+double signed_area(const Polygon& polygon) {
+  const UnitAreaSums sums = unit_area_sums(polygon);
+  return 0.5 * sums.twice_area * sums.unit * sums.unit;
+}
+
+double unit_signed_area(const Polygon& polygon) { return 0.5 * unit_area_sums(polygon).twice_area; }
+
 Orientation orientation(const Polygon& polygon) {
-  return signed_area(polygon) > 0.0 ? Orientation::counter_clockwise : Orientation::clockwise;
+  // The sign in the polygon's own unit, which neither overflows nor underflows.
+  return unit_area_sums(polygon).twice_area > 0.0 ? Orientation::counter_clockwise
+                                                  : Orientation::clockwise;
 }
 
 PlanarPoint area_centroid(const Polygon& polygon) {
   // The triangles (v0, vi, vi+1) weighted by their signed areas.
-  const std::vector<PlanarPoint>& v = polygon.vertices;
-  double twice_area = 0.0;
-  double x = 0.0;
-  double y = 0.0;
-  for (std::size_t i = 1; i + 1 < v.size(); ++i) {
-    const double weight = cross_product(v[0], v[i], v[i + 1]);
-    twice_area += weight;
-    x += weight * ((v[i].x - v[0].x) + (v[i + 1].x - v[0].x));
-    y += weight * ((v[i].y - v[0].y) + (v[i + 1].y - v[0].y));
-  }
-  assert(twice_area != 0.0);
-  return {v[0].x + x / (3.0 * twice_area), v[0].y + y / (3.0 * twice_area)};
+  const UnitAreaSums sums = unit_area_sums(polygon);
+  assert(sums.twice_area != 0.0);
+  const PlanarPoint origin = polygon.vertices.front();
+  return {origin.x + sums.unit * (sums.moment_x / (3.0 * sums.twice_area)),
+          origin.y + sums.unit * (sums.moment_y / (3.0 * sums.twice_area))};
 }
 
 double bounding_size(const Polygon& polygon) {

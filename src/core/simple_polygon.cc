@@ -281,9 +281,11 @@ std::optional<PolygonError> polygon_error(const Polygon& polygon) {
   if (const auto edges = nearby_edges(unit, kOnBoundaryTolerance)) {
     return meeting(polygon, *edges, reach);
   }
-  const double area = std::abs(signed_area(polygon));
-  const double limit = kOnBoundaryTolerance * size * size;
-  if (area <= limit) return ZeroArea{area, limit};
+  // Compared in the polygon's own unit, so that the area's square of a length neither
+  // overflows nor underflows for very large or very small objects.
+  if (std::abs(unit_signed_area(polygon)) <= kOnBoundaryTolerance) {
+    return ZeroArea{std::abs(signed_area(polygon)), kOnBoundaryTolerance * size * size};
+  }
   return std::nullopt;
 }
 

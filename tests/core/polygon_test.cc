@@ -75,6 +75,22 @@ TEST(Polygon, AreaCentroidOfTheTrapezoid) {
   EXPECT_NEAR(reversed_centroid.y, 8.0 / 9.0, kExact);
 }
 
+// Coordinates may be in any unit: the trapezoid scaled by 2^-1000 or 2^1000, whose area
+// underflows or overflows a double, is still valid, keeps its orientation, and its centroid
+// scales with it exactly (the sums run in the polygon's own power-of-two unit).
+TEST(Polygon, AnyScaleKeepsAreaOrientationAndCentroid) {
+  for (const int exponent : {-1000, -500, 0, 500, 1000}) {
+    Polygon scaled = kTrapezoid;
+    for (PlanarPoint& p : scaled.vertices) p = {std::ldexp(p.x, exponent), std::ldexp(p.y, exponent)};
+    EXPECT_FALSE(polygon_error(scaled).has_value()) << "2^" << exponent;
+    EXPECT_EQ(orientation(scaled), Orientation::counter_clockwise) << "2^" << exponent;
+    EXPECT_EQ(orientation(reversed(scaled)), Orientation::clockwise) << "2^" << exponent;
+    const PlanarPoint centroid = area_centroid(scaled);
+    EXPECT_NEAR(std::ldexp(centroid.x, -exponent), 2.0, kExact) << "2^" << exponent;
+    EXPECT_NEAR(std::ldexp(centroid.y, -exponent), 8.0 / 9.0, kExact) << "2^" << exponent;
+  }
+}
+
 // The bounding size is the bounding box's diagonal: 5 for a 3 by 4 box.
 TEST(Polygon, BoundingSizeIsTheDiagonal) {
   EXPECT_DOUBLE_EQ(bounding_size({{{0, 0}, {3, 0}, {3, 4}}}), 5.0);
@@ -151,6 +167,14 @@ TEST(PolygonError, RefusesFoldsAndZeroArea) {
   const double size = std::hypot(1.0, 1.5e-9);
   const auto sliver = polygon_error({{{0, 0}, {1, 0}, {0.5, 1.5e-9 * size}}});
   ASSERT_TRUE(is<ZeroArea>(sliver)) << describe(*sliver);
+}
+
+// A sliver is refused as having no area at any scale, not only near 1.
+TEST(PolygonError, RefusesZeroAreaAtAnyScale) {
+  for (const double scale : {1e-200, 1.0, 1e200}) {
+    const auto sliver = polygon_error({{{0, 0}, {scale, 0}, {0.5 * scale, 1e-12 * scale}}});
+    EXPECT_TRUE(is<ZeroArea>(sliver) || is<EdgesMeet>(sliver)) << scale;
+  }
 }
 
 // A bow tie's edges cross, named by index.

@@ -50,6 +50,9 @@ double segment_distance(const Segment& a, const Segment& b);
 
 /// The area enclosed, in squared length units: positive for counter-clockwise vertices.
 double signed_area(const Polygon& polygon);
+/// signed_area in units of the square of bounding_size's power of two: finite and free of underflow at any
+/// scale, as the test for zero area needs.
+double unit_signed_area(const Polygon& polygon);
 
 /// The direction in which the vertices run.
 enum class Orientation { counter_clockwise, clockwise };
