@@ -20,7 +20,9 @@ std::vector<ContactWarning> contact_warnings(const PlacedObject& object,
     const bool nearer_start = finger.at <= 0.5;
     const PlanarPoint end = nearer_start ? edge.start : edge.end;
     const double distance = std::hypot(finger.point.x - end.x, finger.point.y - end.y);
-    if (distance <= near_vertex_fraction * length) {
+    // Within the boundary reach of the margin counts as on it, so that a finger at 0.95
+    // of its edge is as near its vertex as one at 0.05 (1 - 0.95 is 0.05 + 4e-17).
+    if (distance <= near_vertex_fraction * length + object.reach) {
       const std::size_t vertex = nearer_start ? finger.edge : (finger.edge + 1) % n;
       warnings.push_back(ContactNearVertex{i, finger.name, vertex, distance, distance / length});
     }

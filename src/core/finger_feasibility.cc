@@ -45,7 +45,8 @@ double zero_band(const Eigen::VectorXd& forces) {
 }
 
 // The vertices of {x >= 0 : A x = b}: on each independent set of rank(A) columns, the
-// solution, where it holds A x = b and is >= 0 within the zero band (then clamped to it).
+// solution, where it holds A x = b and is >= 0 within the zero band (entries within the
+// band then set to zero).
 std::vector<Eigen::VectorXd> feasible_vertices(const Columns& a, const Eigen::Vector3d& b) {
   std::vector<Eigen::VectorXd> vertices;
   const Eigen::Index rank = rank_of(a);
@@ -60,7 +61,11 @@ std::vector<Eigen::VectorXd> feasible_vertices(const Columns& a, const Eigen::Ve
     if ((basis * part - b).cwiseAbs().maxCoeff() > kBoundaryTolerance * terms) return;
     if (part.minCoeff() < -zero_band(part)) return;
     Eigen::VectorXd x = Eigen::VectorXd::Zero(a.cols());
-    x(set) = part.cwiseMax(0.0);
+    // A force within the zero band is zero: a degenerate vertex's basic entry comes out
+    // of the solve as 4e-16 rather than 0, which a reader of the witness would take for a
+    // push.
+    const double band = zero_band(part);
+    x(set) = part.unaryExpr([band](double force) { return force <= band ? 0.0 : force; });
     vertices.push_back(std::move(x));
   });
   return vertices;

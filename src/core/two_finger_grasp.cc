@@ -100,7 +100,14 @@ std::string describe(const FingersDoNotOppose& reason) {
   const std::string first = finger_label(reason.fingers[0], reason.names[0]);
   const std::string second = finger_label(reason.fingers[1], reason.names[1]);
   std::string text;
-  if (reason.pushes[0] == reason.pushes[1] && reason.pushes[0] != HorizontalPush::neither) {
+  if (reason.pushes[0] == HorizontalPush::neither && reason.pushes[1] == HorizontalPush::neither) {
+    // Nothing pushes sideways, so nothing pushes the object away either; but nothing can
+    // hold it along the support, which is the chart's edge (psi = +-pi/2) and counts as slide.
+    return first + " and " + second +
+           " both push straight up or down, so no squeeze can hold the object along the "
+           "frictionless support: the grasp lies on the chart's edge, which counts as slide";
+  }
+  if (reason.pushes[0] == reason.pushes[1]) {
     text = first + " and " + second + " both push " + direction_words(reason.pushes[0]);
   } else {
     text = first + " pushes " + direction_words(reason.pushes[0]) + " and " + second +

@@ -80,7 +80,14 @@ AnalysisValue name(const ObjectAnalysis& analysis) {
 
 AnalysisValue classify_value(const ObjectAnalysis& analysis, std::size_t index) {
   const TwoFingerGrasp* grasp = chart_grasp(analysis);
-  if (grasp == nullptr) return {};
+  if (grasp == nullptr) {
+    // tg_ratio = t_g / t3 depends on the support and the weight alone, so every placed
+    // object has it, as it has t3 and t_g; the other fields need a grasp on the chart.
+    if (index != classify_field("tg_ratio")) return {};
+    const PlacedObject& object = analysis.object;
+    return number((object.contact_4.x - object.centre_of_gravity.x) /
+                  (object.contact_3.x - object.contact_4.x));
+  }
   const GraspInput input{std::nullopt, grasp->configuration};
   const FieldValue value = kRecordFields[index].value(input, grasp->result);
   switch (value.kind) {

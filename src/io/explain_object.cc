@@ -29,7 +29,7 @@ std::string contact_words(const PlacedFinger& finger) {
   text += finger.vertex ? " at vertex " + std::to_string(*finger.vertex)
                         : " on edge " + std::to_string(finger.edge);
   text += ", inward normal " + number(finger.normal_angle) + " rad";
-  if (finger.normal_given) text += " (as given)";
+  if (finger.normal_given) text += " (from normal_deg)";
   return text;
 }
 
