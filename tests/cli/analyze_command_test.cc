@@ -172,6 +172,8 @@ TEST(AnalyzeFormats, DefaultsFollowTheInputAndTextExplains) {
                                         read_file(source_root() + "/tests/bad_inputs/objects/"
                                                   "fingers-do-not-oppose.jsonl"));
   EXPECT_EQ(records_of(piped).front()["outcome"], "slide");
+  // The support and the weight alone give tg_ratio, so an object that slides has it too.
+  EXPECT_TRUE(records_of(piped).front()["tg_ratio"].is_number());
 }
 
 // Without --keep-going a bad object stops the run after the good ones before it; with it,

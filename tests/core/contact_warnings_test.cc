@@ -43,6 +43,22 @@ TEST(ContactWarnings, NameFingersInConcavitiesAndNearVertices) {
   EXPECT_EQ(contact_warnings(object, 0.03).size(), 1U);
 }
 
+// The margin is symmetric: at 0.95 of its edge a finger is as near vertex i + 1 as one at
+// 0.05 is near vertex i, although 1 - 0.95 is 0.05 + 4e-17 in floating point.
+TEST(ContactWarnings, TheVertexMarginIsTheSameAtBothEnds) {
+  const ObjectDescription block{"block",
+                                {{{0, 0}, {3, 0}, {3, 2}, {0, 2}}},
+                                {},
+                                {},
+                                {{EdgePosition{1, 0.95}, "", std::nullopt},
+                                 {EdgePosition{3, 0.05}, "", std::nullopt}}};
+  const std::vector<ContactWarning> warnings =
+      contact_warnings(std::get<PlacedObject>(place_object(block)), 0.05);
+  ASSERT_EQ(warnings.size(), 2U);
+  EXPECT_EQ(std::get<ContactNearVertex>(warnings[0]).vertex, 2U);
+  EXPECT_EQ(std::get<ContactNearVertex>(warnings[1]).vertex, 3U);
+}
+
 // A finger placed at a vertex with its normal given is as near the vertex as can be.
 TEST(ContactWarnings, AFingerAtAVertexIsNearIt) {
   const ObjectDescription block{"block",

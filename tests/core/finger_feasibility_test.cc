@@ -199,6 +199,26 @@ TEST(FingerFeasibility, APureSqueezeCanPressAContact) {
   expect_equilibrium(wrenches_of(object), *exact.can_break3);
 }
 
+// Fig. 10: two fingers under the object at 45 degrees hold it alone, and a third on its
+// side takes no part. The witness says so with a force of exactly zero, not 4e-16 mg left
+// by the solve of a degenerate vertex.
+TEST(FingerFeasibility, AFingerThatTakesNoPartHasAZeroForce) {
+  const ObjectDescription tray{"tray",
+                               {{{1, 0}, {3, 0}, {4, 1}, {4, 2}, {0, 2}, {0, 1}}},
+                               {},
+                               {},
+                               {{EdgePosition{1, 0.5}, "right-under", std::nullopt},
+                                {EdgePosition{5, 0.5}, "left-under", std::nullopt},
+                                {EdgePosition{2, 0.5}, "right-side", std::nullopt}}};
+  const PlacedObject object = *test::place(tray);
+  const FingerFeasibility exact = finger_feasibility(object);
+  ASSERT_TRUE(exact.can_lift_clear);
+  EXPECT_EQ(exact.can_lift_clear->finger_forces[2], 0.0);
+  EXPECT_NEAR(exact.can_lift_clear->finger_forces[0], std::sqrt(0.5), kResidual);
+  EXPECT_NEAR(exact.can_lift_clear->finger_forces[1], std::sqrt(0.5), kResidual);
+  expect_equilibrium(wrenches_of(object), *exact.can_lift_clear);
+}
+
 // With two fingers the exact answers are the chart's: break3 can break 3, break4 can
 // break 4, and nothing else can break either (slide and jam).
 TEST(FingerFeasibility, TwoFingersAgreeWithTheChart) {
