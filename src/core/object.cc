@@ -4,9 +4,11 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "iglic/core/angles.h"
 #include "iglic/core/number_format.h"
+#include "iglic/core/tolerance.h"
 
 namespace iglic {
 namespace {
@@ -41,6 +43,39 @@ std::pair<std::size_t, double> overhang(const Polygon& polygon, std::size_t k) {
     if (beyond > farthest.second) farthest = {i, beyond};
   }
   return farthest;
+}
+
+// Whether a given normal points out of the object where the finger touches: a
+// frictionless finger pushes along its normal, so the normal must point into the object.
+// Unit vectors are compared within kOnBoundaryTolerance, so that a normal given along an
+// edge's own inward normal (180 degrees on a right side) is accepted despite rounding.
+std::optional<FingerNormalPointsOut> normal_points_out(const Polygon& polygon,
+                                                       const PlacedFinger& finger) {
+  const double given = finger.normal_angle;
+  const auto along = [given](double inward) { return std::cos(given - inward); };
+  if (!finger.vertex) {
+    const double inward = inward_normal_angle(polygon, finger.edge);
+    if (along(inward) > kOnBoundaryTolerance) return std::nullopt;
+    return FingerNormalPointsOut{given, {inward}, false};
+  }
+  const std::size_t n = polygon.vertices.size();
+  const std::size_t vertex = *finger.vertex;
+  const double before = inward_normal_angle(polygon, (vertex + n - 1) % n);
+  const double after = inward_normal_angle(polygon, vertex);
+  // At a convex vertex the boundary turns the way it runs (left on a counter-clockwise
+  // boundary), and the inward normals turn with it: from the normal before to the one
+  // after, in the boundary's own sense, lies the cone of normals that push inwards.
+  const double sense = orientation(polygon) == Orientation::counter_clockwise ? 1.0 : -1.0;
+  const bool convex = sense * std::sin(after - before) > 0.0;
+  if (convex) {
+    const bool inside = sense * std::sin(given - before) >= -kOnBoundaryTolerance &&
+                        sense * std::sin(after - given) >= -kOnBoundaryTolerance &&
+                        along(before) + along(after) > 0.0;
+    if (inside) return std::nullopt;
+  } else if (along(before) > kOnBoundaryTolerance || along(after) > kOnBoundaryTolerance) {
+    return std::nullopt;
+  }
+  return FingerNormalPointsOut{given, {before, after}, convex};
 }
 
 // Where a finger touches the boundary of `polygon` (already turned as the object rests),
@@ -86,6 +121,9 @@ std::variant<PlacedFinger, FingerProblem> place_finger(const FingerDescription& 
   placed.normal_angle = finger.normal_angle
                             ? normalize_to_minus_pi_pi(*finger.normal_angle + turn.angle)
                             : inward_normal_angle(polygon, placed.edge);
+  if (placed.normal_given) {
+    if (auto out = normal_points_out(polygon, placed)) return *out;
+  }
   return placed;
 }
 
@@ -232,6 +270,24 @@ std::string problem(const FingerOffBoundary& e) {
 std::string problem(const FingerAtVertex& e) {
   return "is at vertex " + std::to_string(e.vertex) +
          ", where the boundary has no single normal: give its normal";
+}
+
+std::string problem(const FingerNormalPointsOut& e) {
+  const auto degrees = [](double radians) {
+    return rounded_number(radians * 180.0 / kPi, 4) + " deg";
+  };
+  std::string text = "has a normal (" + degrees(e.normal_angle) +
+                     ", as the object rests) that points out of the object: ";
+  if (e.inward_normals.size() == 1) {
+    text += "its edge's inward normal is " + degrees(e.inward_normals[0]);
+  } else if (e.at_convex_vertex) {
+    text += "at this vertex it must lie between its edges' inward normals, " +
+            degrees(e.inward_normals[0]) + " and " + degrees(e.inward_normals[1]);
+  } else {
+    text += "it points away from both edges' inward normals, " + degrees(e.inward_normals[0]) +
+            " and " + degrees(e.inward_normals[1]);
+  }
+  return text + "; a frictionless finger can only push into the object";
 }
 
 std::string problem(const FingerOnSupport&) {

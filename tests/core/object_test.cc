@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -236,6 +237,42 @@ TEST(PlaceObjectError, RefusesAFingerOnTheSupport) {
   ObjectDescription object = test::rectangle();
   object.fingers[1].where = EdgePosition{0, 0.5};
   EXPECT_TRUE(finger_problem<FingerOnSupport>(error_of(object), 1));
+}
+
+// A frictionless finger can only push into the object, so a given normal must point
+// inwards: on an edge, with a positive part along the edge's inward normal; at a convex
+// vertex, within the cone of its two edges' inward normals (the ends included); in either
+// orientation of the boundary.
+TEST(PlaceObjectError, RefusesAGivenNormalThatPointsOut) {
+  const auto degrees = [](double d) { return d * kPi / 180.0; };
+  for (const bool reversed : {false, true}) {
+    ObjectDescription object = test::rectangle();  // top-right corner (3, 2)
+    if (reversed) {
+      std::reverse(object.polygon.vertices.begin(), object.polygon.vertices.end());
+      object.fingers[1].where = EdgePosition{0, 0.25};  // the left side, reversed
+    }
+    object.fingers[0].where = PlanarPoint{3.0, 2.0};
+    for (const double inside : {180.0, 200.0, 225.0, 270.0, -90.0}) {
+      object.fingers[0].normal_angle = degrees(inside);
+      EXPECT_TRUE(std::holds_alternative<PlacedObject>(place_object(object)))
+          << inside << " deg, reversed " << reversed;
+    }
+    for (const double outside : {0.0, 45.0, 90.0, 135.0, 179.0, -89.0}) {
+      object.fingers[0].normal_angle = degrees(outside);
+      EXPECT_TRUE(finger_problem<FingerNormalPointsOut>(error_of(object), 0))
+          << outside << " deg, reversed " << reversed;
+    }
+  }
+  ObjectDescription on_edge = test::rectangle();  // finger 0 on the right side
+  on_edge.fingers[0].normal_angle = degrees(100.0);
+  EXPECT_TRUE(std::holds_alternative<PlacedObject>(place_object(on_edge)));
+  on_edge.fingers[0].normal_angle = degrees(0.0);
+  const ObjectError error = error_of(on_edge);
+  ASSERT_TRUE(finger_problem<FingerNormalPointsOut>(error, 0));
+  EXPECT_EQ(describe(error),
+            "finger 0 (right) has a normal (0 deg, as the object rests) that points out of the "
+            "object: its edge's inward normal is 180 deg; a frictionless finger can only push "
+            "into the object");
 }
 
 }  // namespace

@@ -145,10 +145,19 @@ struct FingerOnSupport {
   PlanarPoint point{};
 };
 
+/// A finger's given normal points out of the object: on an edge, away from the edge's
+/// inward normal; at a convex vertex, outside the cone of its two edges' inward normals;
+/// at a reflex vertex, away from both. A frictionless finger can push only inwards.
+struct FingerNormalPointsOut {
+  double normal_angle{};                 ///< The given normal, radians, as the object rests.
+  std::vector<double> inward_normals{};  ///< The touched edges' inward normals, radians.
+  bool at_convex_vertex{};
+};
+
 /// What is wrong with one finger.
 using FingerProblem = std::variant<FingerEdgeOutOfRange, FingerPositionNotInsideEdge,
                                    FingerNotFinite, FingerOffBoundary, FingerAtVertex,
-                                   FingerOnSupport>;
+                                   FingerOnSupport, FingerNormalPointsOut>;
 
 /// A finger that cannot be placed, by its index in the input and its name.
 struct FingerError {
