@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <utility>
 
 #include "iglic/core/angles.h"
@@ -119,6 +120,27 @@ Box Canvas::show_text(const std::string& text, double x, double y, double align,
   return box;
 }
 
+std::vector<std::string> Canvas::wrapped(const std::string& text, double width) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(' ', start), text.size());
+    const std::string word = text.substr(start, end - start);
+    start = end + 1;
+    if (word.empty()) continue;
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (text_width(longer) <= width) {
+      line = longer;
+      continue;
+    }
+    if (!line.empty()) lines.push_back(line);
+    line = fitted(word, width);
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
 void Canvas::trace_polyline(std::span<const PagePoint> points) {
   cairo_new_path(cairo_);
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -142,6 +164,116 @@ void Canvas::add_rectangle(const Box& box) {
 void Canvas::clip_to(const Box& box) {
   add_rectangle(box);
   cairo_clip(cairo_);
+}
+
+namespace {
+
+// The head of an arrow with its point at `tip`, coming from `base`, `half_width` either
+// side of its axis.
+void trace_arrow_head(cairo_t* cairo, PagePoint base, PagePoint tip, double half_width) {
+  const double length = std::hypot(tip.x - base.x, tip.y - base.y);
+  const double across_x = -(tip.y - base.y) / length * half_width;
+  const double across_y = (tip.x - base.x) / length * half_width;
+  cairo_new_path(cairo);
+  cairo_move_to(cairo, tip.x, tip.y);
+  cairo_line_to(cairo, base.x + across_x, base.y + across_y);
+  cairo_line_to(cairo, base.x - across_x, base.y - across_y);
+  cairo_close_path(cairo);
+}
+
+// An arrow's head no longer than this share of the arrow, so a short one keeps a shaft.
+constexpr double kLongestHeadShare = 0.6;
+// The shaft stops this far into the head, hidden under it, so that no gap shows.
+constexpr double kShaftIntoHead = 0.2;
+
+}  // namespace
+
+void Canvas::paint_arrow(const std::function<void()>& trace_shaft, PagePoint base, PagePoint tip,
+                         double half_width, const ArrowStyle& style, const Rgb& colour,
+                         std::span<const double> dashes) {
+  if (style.hollow) {
+    // Square caps close the tail: the outline's reaches past the white inside's by exactly
+    // the outline's width.
+    cairo_save(cairo_);
+    cairo_set_line_cap(cairo_, CAIRO_LINE_CAP_SQUARE);
+  }
+  if (style.halo_width > 0) {
+    set_colour(kWhite, kHaloAlpha);
+    cairo_set_line_width(cairo_, style.line_width + 2 * style.halo_width);
+    trace_shaft();
+    cairo_stroke(cairo_);
+    trace_arrow_head(cairo_, base, tip, half_width);
+    cairo_set_line_width(cairo_, 2 * style.halo_width);
+    cairo_stroke(cairo_);
+  }
+  set_colour(colour);
+  cairo_set_line_width(cairo_, style.line_width);
+  set_dashes(dashes);
+  trace_shaft();
+  cairo_stroke(cairo_);
+  set_dashes({});
+  if (!style.hollow) {
+    trace_arrow_head(cairo_, base, tip, half_width);
+    cairo_fill(cairo_);
+    return;
+  }
+  // The white inside, then the head over the shaft's end, outlined.
+  set_colour(kWhite);
+  cairo_set_line_width(cairo_, style.line_width - 2 * kHollowArrowOutline);
+  trace_shaft();
+  cairo_stroke(cairo_);
+  trace_arrow_head(cairo_, base, tip, half_width);
+  cairo_fill_preserve(cairo_);
+  set_colour(colour);
+  cairo_set_line_width(cairo_, kHollowArrowOutline);
+  cairo_stroke(cairo_);
+  cairo_restore(cairo_);
+}
+
+void Canvas::draw_arrow(PagePoint tail, PagePoint tip, const ArrowStyle& style,
+                        const Rgb& colour, std::span<const double> dashes) {
+  const double length = std::hypot(tip.x - tail.x, tip.y - tail.y);
+  if (length == 0.0) return;
+  const double ux = (tip.x - tail.x) / length;
+  const double uy = (tip.y - tail.y) / length;
+  const double head = std::min(style.head_length, kLongestHeadShare * length);
+  const double half_width = 0.5 * style.head_width * head / style.head_length;
+  const PagePoint base{tip.x - head * ux, tip.y - head * uy};
+  const PagePoint shaft_end{base.x + kShaftIntoHead * head * ux,
+                            base.y + kShaftIntoHead * head * uy};
+  const auto trace_shaft = [&] {
+    cairo_new_path(cairo_);
+    cairo_move_to(cairo_, tail.x, tail.y);
+    cairo_line_to(cairo_, shaft_end.x, shaft_end.y);
+  };
+  paint_arrow(trace_shaft, base, tip, half_width, style, colour, dashes);
+}
+
+void Canvas::draw_arc_arrow(PagePoint centre, double radius, double from, double to,
+                            const ArrowStyle& style, const Rgb& colour,
+                            std::span<const double> dashes) {
+  const double sweep = std::abs(to - from);
+  if (radius <= 0.0 || sweep == 0.0) return;
+  const double sense = to > from ? 1.0 : -1.0;
+  const double head = std::min(style.head_length, kLongestHeadShare * radius * sweep);
+  const double half_width = 0.5 * style.head_width * head / style.head_length;
+  const double head_angle = head / radius;
+  // Page y runs down: the angle theta counter-clockwise as seen is Cairo's -theta.
+  const auto at = [&](double angle) {
+    return PagePoint{centre.x + radius * std::cos(angle), centre.y - radius * std::sin(angle)};
+  };
+  const double shaft_end = to - sense * (1.0 - kShaftIntoHead) * head_angle;
+  const auto trace_shaft = [&] {
+    cairo_new_path(cairo_);
+    if (sense > 0) {
+      cairo_arc_negative(cairo_, centre.x, centre.y, radius, -from, -shaft_end);
+    } else {
+      cairo_arc(cairo_, centre.x, centre.y, radius, -from, -shaft_end);
+    }
+  };
+  const PagePoint tip = at(to);
+  const PagePoint base = at(to - sense * head_angle);
+  paint_arrow(trace_shaft, base, tip, half_width, style, colour, dashes);
 }
 
 void Canvas::trace_marker(Shape shape, double x, double y, double size) {
@@ -242,6 +374,31 @@ std::vector<Label> Canvas::labels_beside(const std::string& text, double x, doub
   std::vector<Label> labels;
   labels.reserve(places.size());
   for (const PagePoint& place : places) labels.push_back(label_at(text, place.x, place.y, colour));
+  return labels;
+}
+
+std::vector<Label> Canvas::labels_around(const std::string& text, double x, double y,
+                                         double direction, double gap, const Rgb& colour) {
+  const double width = text_width(text);
+  const cairo_font_extents_t font = font_extents();
+  const double height = font.ascent + font.descent;
+  // Farther out in steps that grow, so that a crowded point still finds room nearby.
+  static constexpr std::array<double, kLabelRings> kFarther{0, 10, 24, 42, 66};
+  std::vector<Label> labels;
+  for (const double farther : kFarther) {
+    for (int turn = 0; turn <= 8; ++turn) {
+      for (const double sign : {1.0, -1.0}) {
+        if ((turn == 0 || turn == 8) && sign < 0) continue;
+        const double angle = direction + sign * turn * kPi / 8;
+        const double ux = std::cos(angle);
+        const double uy = -std::sin(angle);
+        // The centre of a box whose nearest side is `gap + farther` from the point.
+        const double reach =
+            gap + farther + 0.5 * width * std::abs(ux) + 0.5 * height * std::abs(uy);
+        labels.push_back(label_centred_on(text, x + reach * ux, y + reach * uy, colour));
+      }
+    }
+  }
   return labels;
 }
 

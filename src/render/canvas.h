@@ -27,6 +27,10 @@ struct PagePoint {
   double y{};
 };
 
+/// Canvas::labels_around's places: rings of this many, this many rings.
+inline constexpr std::size_t kLabelsPerRing = 16;
+inline constexpr std::size_t kLabelRings = 5;
+
 /// True if the boxes share more than an edge.
 bool overlaps(const Box& a, const Box& b);
 /// True if `inner` lies within `outer`, edges included.
@@ -102,6 +106,9 @@ class Canvas {
   /// Draws `text` with its baseline at y; `align` 0 puts x at its left end, 0.5 at its
   /// centre, 1 at its right end. Returns its box.
   Box show_text(const std::string& text, double x, double y, double align, const Rgb& colour);
+  /// `text` broken at spaces into lines of at most `width` in the current font; a word
+  /// wider than that is fitted on a line of its own.
+  std::vector<std::string> wrapped(const std::string& text, double width);
 
   // ---- paths ----------------------------------------------------------------------------
   /// Starts a new path: the polyline through `points`.
@@ -112,6 +119,17 @@ class Canvas {
   void add_rectangle(const Box& box);
   /// Restricts drawing to `box` until the next cairo_restore.
   void clip_to(const Box& box);
+
+  // ---- arrows ---------------------------------------------------------------------------
+  /// A straight arrow from `tail` to `tip`, the head's point at `tip`; the shaft dashed by
+  /// `dashes` (solid if empty). An arrow too short for its head gets a smaller one.
+  void draw_arrow(PagePoint tail, PagePoint tip, const ArrowStyle& style, const Rgb& colour,
+                  std::span<const double> dashes = {});
+  /// An arrow along the circle of `radius` about `centre`, from angle `from` to angle `to`
+  /// (radians, counter-clockwise as seen on the page), the head's point at `to`.
+  void draw_arc_arrow(PagePoint centre, double radius, double from, double to,
+                      const ArrowStyle& style, const Rgb& colour,
+                      std::span<const double> dashes = {});
 
   // ---- markers --------------------------------------------------------------------------
   /// Adds a marker of `shape` centred on (x, y) to the path; `size` is about its radius.
@@ -133,12 +151,24 @@ class Canvas {
   /// the labels of points that coincide stack up in a column.
   std::vector<Label> labels_beside(const std::string& text, double x, double y, double gap,
                                    const Rgb& colour);
+  /// Places for a label of `text` around a point (x, y), best first, in rings of
+  /// kLabelsPerRing: the box's nearest side `gap` from the point in `direction` (radians,
+  /// counter-clockwise as seen on the page), then turning either way by eighths of pi; then
+  /// the same farther out, kLabelRings rings in all.
+  std::vector<Label> labels_around(const std::string& text, double x, double y,
+                                   double direction, double gap, const Rgb& colour);
   /// The white backdrops of `labels`, which keep them legible over lines.
   void paint_backdrops(std::span<const Label> labels);
   /// The text of `labels`, each in its own font and colour.
   void show_labels(std::span<const Label> labels);
 
  private:
+  // Strokes the shaft that `trace_shaft` traces and fills the head from `base` to `tip`, each
+  // over its halo first.
+  void paint_arrow(const std::function<void()>& trace_shaft, PagePoint base, PagePoint tip,
+                   double half_width, const ArrowStyle& style, const Rgb& colour,
+                   std::span<const double> dashes);
+
   cairo_t* cairo_;
   double font_size_{};
   bool font_bold_{};

@@ -108,4 +108,19 @@ inline constexpr double kSmallMarkerOutlineWidth = 0.5;
 /// The outline of a legend's swatch of shading.
 inline constexpr double kSwatchOutlineWidth = 0.6;
 
+// ---- arrows -----------------------------------------------------------------------------
+/// How an arrow is drawn: its shaft's width, its head's length and width, the white halo
+/// that keeps it legible where it crosses other lines (0 for none), and whether it is
+/// hollow: outlined in its colour and white inside, so that it reads apart from solid
+/// arrows without its colour.
+struct ArrowStyle {
+  double line_width{};
+  double head_length{};
+  double head_width{};
+  double halo_width{};
+  bool hollow{};
+};
+/// The outline of a hollow arrow.
+inline constexpr double kHollowArrowOutline = 1.6;
+
 }  // namespace iglic::render

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "iglic/core/angles.h"
+
 namespace iglic::render {
 namespace {
 
@@ -228,6 +230,83 @@ TEST_F(CanvasTest, LegendStaysOnItsColumn) {
     } else {
       EXPECT_EQ(texts % 2, 0U) << "the note follows the entries that fitted";
     }
+  }
+}
+
+// An arrow 2.4 wide with a head 12 long and 9 wide, haloed.
+constexpr ArrowStyle kArrow{2.4, 12.0, 9.0, 2.0};
+
+// An arrow's head ends at its tip: dark just short of it, white beyond, and the shaft runs
+// back to the tail.
+TEST_F(CanvasTest, ArrowEndsAtItsTip) {
+  canvas_.draw_arrow({100, 100.5}, {200, 100.5}, kArrow, kBlack);
+  EXPECT_EQ(pixel(197, 100), 0U);
+  EXPECT_EQ(pixel(203, 100), 0xffffffU);
+  EXPECT_EQ(pixel(120, 100), 0U);
+  EXPECT_EQ(pixel(96, 100), 0xffffffU);
+  // The head is wider than the shaft.
+  EXPECT_EQ(pixel(190, 102), 0U);
+  EXPECT_EQ(pixel(150, 102), 0xffffffU);
+}
+
+// An arc arrow runs along its circle counter-clockwise as seen from `from` to `to`, its
+// head at `to`: for a quarter from the right to the top, the circle's point at 45 degrees
+// is drawn, its point at -45 degrees is not.
+TEST_F(CanvasTest, ArcArrowRunsAlongItsCircle) {
+  canvas_.draw_arc_arrow({200.5, 150.5}, 60, 0, kHalfPi, kArrow, kBlack);
+  const double r = 60 / std::sqrt(2.0);
+  EXPECT_LT(pixel(static_cast<int>(200.5 + r), static_cast<int>(150.5 - r)) & 0xffU, 0x20U);
+  EXPECT_EQ(pixel(static_cast<int>(200.5 + r), static_cast<int>(150.5 + r)), 0xffffffU);
+  EXPECT_EQ(pixel(200, 150), 0xffffffU);
+  // The head's point at the top of the circle, pointing left.
+  EXPECT_LT(pixel(202, 90) & 0xffU, 0x20U);
+  EXPECT_EQ(pixel(195, 90), 0xffffffU);
+}
+
+// A hollow arrow is white inside and outlined, so that it reads apart from a solid one.
+TEST_F(CanvasTest, HollowArrowIsWhiteInside) {
+  const ArrowStyle hollow{8.0, 16.0, 16.0, 0.0, true};
+  canvas_.draw_arrow({100, 100.5}, {200, 100.5}, hollow, kBlack);
+  EXPECT_EQ(pixel(140, 100), 0xffffffU);
+  EXPECT_LT(pixel(140, 97) & 0xffU, 0x80U);
+  EXPECT_EQ(pixel(192, 100), 0xffffffU);
+}
+
+// Wrapped text breaks at spaces into lines that fit, and the lines joined give it back; a
+// word wider than the lines is fitted on a line of its own.
+TEST_F(CanvasTest, WrappedTextFitsAndKeepsEveryWord) {
+  canvas_.use_font(kLegendFont);
+  const std::string text = "contact 4 breaks: rolls counter-clockwise about contact 3";
+  const std::vector<std::string> narrow = canvas_.wrapped(text, 60);
+  ASSERT_EQ(narrow.size(), 6U);
+  EXPECT_EQ(narrow[3], canvas_.fitted("counter-clockwise", 60));
+  for (const double width : {120.0, 150.0, 1000.0}) {
+    const std::vector<std::string> lines = canvas_.wrapped(text, width);
+    std::string joined;
+    for (const std::string& line : lines) {
+      EXPECT_LE(canvas_.text_width(line), width) << line;
+      joined += (joined.empty() ? "" : " ") + line;
+    }
+    EXPECT_EQ(joined, text);
+  }
+  EXPECT_EQ(canvas_.wrapped(text, 1000).size(), 1U);
+}
+
+// The places around a point come in rings, the first in the direction asked, each ring
+// farther out than the one before.
+TEST_F(CanvasTest, LabelsAroundAPointComeInRings) {
+  canvas_.use_font(kLabelFont);
+  const std::vector<Label> places = canvas_.labels_around("G", 200, 150, 0.0, 7, kText);
+  ASSERT_EQ(places.size(), kLabelsPerRing * kLabelRings);
+  EXPECT_GT(places[0].box.x0, 200 + 7 - 3);  // right of the point, but for the padding
+  EXPECT_LT(places[0].box.y0, 150);
+  EXPECT_GT(places[0].box.y1, 150);
+  const auto distance = [](const Label& label) {
+    return std::hypot(0.5 * (label.box.x0 + label.box.x1) - 200,
+                      0.5 * (label.box.y0 + label.box.y1) - 150);
+  };
+  for (std::size_t ring = 1; ring < kLabelRings; ++ring) {
+    EXPECT_GT(distance(places[ring * kLabelsPerRing]), distance(places[(ring - 1) * kLabelsPerRing]));
   }
 }
 
