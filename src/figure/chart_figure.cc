@@ -54,10 +54,10 @@ std::vector<ChartPoint> label_anchors(double ratio) {
   return anchors;
 }
 
-ChartCurve make_curve(double ratio) {
+ChartCurve make_curve(double ratio, int digits) {
   std::vector<std::string> labels;
   if (ratio == 0.0) labels.push_back("r = 0 (diagonal)");
-  labels.push_back(curve_label(ratio));
+  labels.push_back(curve_label(ratio, digits));
   return ChartCurve{ratio, sample_curve(ratio), std::move(labels), label_anchors(ratio)};
 }
 
@@ -67,8 +67,8 @@ std::string angle_text(double radians, bool degrees) {
 
 }  // namespace
 
-std::string curve_label(double ratio) {
-  return "r = " + number_text(ratio);
+std::string curve_label(double ratio, int significant_digits) {
+  return "r = " + number_text(ratio, significant_digits);
 }
 
 std::string tick_label(double radians, bool degrees) {
@@ -143,7 +143,7 @@ Chart ChartBuilder::finish(const ChartOptions& options) && {
   }
   chart_.psi2_title = "\u03c8\u2082  (finger 2, region S\u2032)";
   chart_.psi1_title = "\u03c8\u2081  (finger 1, region S)";
-  for (const double ratio : options.ratios) chart_.family.push_back(make_curve(ratio));
+  for (const double ratio : options.ratios) chart_.family.push_back(make_curve(ratio, options.label_digits));
   if (options.shaded_ratio) chart_.shaded = b4_region(*options.shaded_ratio);
   for (const Slide& slide : slides_) {
     chart_.slides.push_back(
@@ -161,12 +161,13 @@ Chart ChartBuilder::finish(const ChartOptions& options) && {
   }
   if (ratios_seen_.size() <= kMaxGraspCurves) {
     for (std::size_t i = 0; i < ratios_seen_.size(); ++i) {
-      ChartCurve curve = make_curve(ratios_seen_[i]);
+      ChartCurve curve = make_curve(ratios_seen_[i], options.label_digits);
       // The paper names a grasp's curve after it (C1 for P1, Fig. 7): where one named grasp
       // has this ratio, say so, falling back to the ratio alone where that does not fit.
       if (chart_.labelled_markers && !ratio_names_[i].empty()) {
         curve.labels.insert(curve.labels.begin(),
-                            "C of " + ratio_names_[i] + ", " + curve_label(ratios_seen_[i]));
+                            "C of " + ratio_names_[i] + ", " +
+                                curve_label(ratios_seen_[i], options.label_digits));
       }
       chart_.grasp_curves.push_back({std::move(curve), ratio_outcomes_[i]});
     }

@@ -160,5 +160,22 @@ TEST(ChartBuilder, ShadesRegionB4OfTheRatioAskedFor) {
   }
 }
 
+// Curve labels give the ratio in its shortest exact form, or rounded to the digits asked
+// for, so that a ratio computed from an object's geometry reads as the number it stands for.
+TEST(ChartBuilder, CurveLabelsRoundTheRatioOnRequest) {
+  EXPECT_EQ(curve_label(-0.7499999999999999), "r = \u22120.7499999999999999");
+  EXPECT_EQ(curve_label(-0.7499999999999999, 3), "r = \u22120.75");
+  ChartBuilder builder;
+  builder.add_grasp("P", {kPi, -0.25 * kPi, -0.7499999999999999, -0.5});
+  ChartOptions options;
+  options.ratios = {0.1234567};
+  options.label_digits = 3;
+  const Chart chart = std::move(builder).finish(options);
+  EXPECT_EQ(chart.family[0].labels.back(), "r = 0.123");
+  ASSERT_EQ(chart.grasp_curves.size(), 1U);
+  EXPECT_EQ(chart.grasp_curves[0].curve.labels.front(), "C of P, r = \u22120.75");
+  EXPECT_EQ(chart.grasp_curves[0].curve.ratio, -0.7499999999999999);
+}
+
 }  // namespace
 }  // namespace iglic::figure

@@ -114,6 +114,10 @@ struct ChartOptions {
   bool degrees{};
   /// Shade B4 for this ratio (and say whether B3 holds).
   std::optional<double> shaded_ratio{};
+  /// Significant digits of the ratios in the curves' labels; 0 for the shortest form that
+  /// reads back exactly, right for ratios typed in, too long for ratios computed from an
+  /// object's geometry ("r = −0.7499999999999999").
+  int label_digits{0};
 };
 
 /// Builds a chart grasp by grasp, so a long input is never held as a whole. What is drawn
@@ -145,8 +149,9 @@ class ChartBuilder {
   std::vector<std::string> ratio_names_;  ///< The one grasp with that ratio, else empty.
 };
 
-/// The label of a curve: "r = −0.6", "r = 0".
-std::string curve_label(double ratio);
+/// The label of a curve: "r = −0.6", "r = 0"; with `significant_digits` > 0 the ratio
+/// rounded to that many.
+std::string curve_label(double ratio, int significant_digits = 0);
 
 /// An angle as a tick label: a multiple of pi/4 as "−π/4", "3π/2", "0", or degrees "−45°".
 /// Precondition: `radians` is a multiple of pi/4 within rounding.
