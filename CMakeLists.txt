@@ -67,8 +67,10 @@ target_link_libraries(iglic_core PUBLIC Eigen3::Eigen PRIVATE iglic_core_guard i
 # What each picture shows, as plain data: the chart's curves, labels, markers and notes.
 add_library(iglic_figure STATIC
   src/figure/chart_figure.cc
+  src/figure/object_diagram.cc
+  src/figure/object_diagram_geometry.cc
 )
-target_include_directories(iglic_figure PUBLIC src/figure/include)
+target_include_directories(iglic_figure PUBLIC src/figure/include PRIVATE src/figure)
 target_link_libraries(iglic_figure PUBLIC iglic_core PRIVATE iglic_figure_guard iglic_warnings)
 
 # Reading grasps and writing results: CSV, JSON Lines, JSON, text.

@@ -38,7 +38,10 @@ iglic_add_test(core_tests
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 iglic_add_test(figure_tests
   SOURCES figure/chart_figure_test.cc
+          figure/object_diagram_test.cc
   LINKS iglic_figure iglic_figure_guard)
+# The diagram's tests draw the core's objects (core/object_fixtures.h) and their own.
+target_include_directories(figure_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 iglic_add_test(io_tests
   SOURCES io/atomic_file_test.cc
           io/explain_test.cc

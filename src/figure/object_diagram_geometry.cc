@@ -1,0 +1,137 @@
+#include "object_diagram_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "iglic/core/angles.h"
+
+namespace iglic::figure {
+namespace {
+
+// The rotation arrow sweeps this much about its pivot, kept this far from the support
+// and from the object's edge at the pivot, and goes over the top of the pivot where the
+// free side is narrower than kNarrowestFreeSide.
+constexpr double kRotationSweep = kPi / 3;
+constexpr double kRotationClearance = kPi / 15;
+constexpr double kNarrowestFreeSide = kPi / 6;
+// How far out the arc may reach towards a finger near the pivot, as a share of the
+// finger's distance, and the least radius that leaves it.
+constexpr double kArcInsideFinger = 0.7;
+constexpr double kSmallestRotationRadius = 0.5 * kRotationRadius;
+// The straight motion arrows (lifting clear, sliding), their length and their gap from
+// the object, fractions of its size.
+constexpr double kMotionArrow = 0.18;
+constexpr double kMotionGap = 0.06;
+
+// The directions, in [0, pi], of the two edges that leave the vertex at `point` (a
+// support contact, so both run upward or along the support), smaller first.
+std::pair<double, double> edge_directions_at(const Polygon& polygon, PlanarPoint point) {
+  const std::size_t n = polygon.vertices.size();
+  std::size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = std::hypot(polygon.vertices[i].x - point.x, polygon.vertices[i].y - point.y);
+    if (d < best) {
+      best = d;
+      nearest = i;
+    }
+  }
+  const auto direction = [&](std::size_t other) {
+    const PlanarPoint v = polygon.vertices[other];
+    return std::clamp(std::atan2(v.y - point.y, v.x - point.x), 0.0, kPi);
+  };
+  const double a = direction((nearest + 1) % n);
+  const double b = direction((nearest + n - 1) % n);
+  return {std::min(a, b), std::max(a, b)};
+}
+
+}  // namespace
+
+PlanarPoint along(PlanarPoint from, double angle, double length) {
+  return {from.x + length * std::cos(angle), from.y + length * std::sin(angle)};
+}
+
+void BoundsOf::add(PlanarPoint p) {
+  bounds_.x_min = std::min(bounds_.x_min, p.x);
+  bounds_.y_min = std::min(bounds_.y_min, p.y);
+  bounds_.x_max = std::max(bounds_.x_max, p.x);
+  bounds_.y_max = std::max(bounds_.y_max, p.y);
+}
+
+void BoundsOf::add(const Arrow& arrow) {
+  add(arrow.tail);
+  add(arrow.tip);
+}
+
+void BoundsOf::add(const RotationArrow& rotation) {
+  constexpr int kSamples = 16;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double t = static_cast<double>(i) / kSamples;
+    add(along(rotation.pivot, rotation.from_angle + t * (rotation.to_angle - rotation.from_angle),
+              rotation.radius));
+  }
+}
+
+DiagramBounds bounds_of(const Polygon& polygon) {
+  BoundsOf bounds;
+  for (const PlanarPoint& v : polygon.vertices) bounds.add(v);
+  return bounds.bounds();
+}
+
+// Liang and Barsky's clipping: the line's parameter range inside each pair of sides.
+Segment line_across(PlanarPoint point, double angle, const DiagramBounds& box) {
+  double lowest = -std::numeric_limits<double>::infinity();
+  double highest = std::numeric_limits<double>::infinity();
+  const auto clip = [&](double start, double step, double low, double high) {
+    if (step == 0.0) return;
+    const double a = (low - start) / step;
+    const double b = (high - start) / step;
+    lowest = std::max(lowest, std::min(a, b));
+    highest = std::min(highest, std::max(a, b));
+  };
+  const double dx = std::cos(angle);
+  const double dy = std::sin(angle);
+  clip(point.x, dx, box.x_min, box.x_max);
+  clip(point.y, dy, box.y_min, box.y_max);
+  return {{point.x + lowest * dx, point.y + lowest * dy},
+          {point.x + highest * dx, point.y + highest * dy}};
+}
+
+RotationArrow rotation_about(const PlacedObject& object, int pivot, double size) {
+  const bool about_3 = pivot == 3;
+  const PlanarPoint centre = about_3 ? object.contact_3 : object.contact_4;
+  const auto [low, high] = edge_directions_at(object.polygon, centre);
+  const double free_from = about_3 ? high + kRotationClearance : kRotationClearance;
+  const double free_to = about_3 ? kPi - kRotationClearance : low - kRotationClearance;
+  double middle = kHalfPi;
+  double sweep = kRotationSweep;
+  if (free_to - free_from >= kNarrowestFreeSide) {
+    middle = 0.5 * (free_from + free_to);
+    sweep = std::min(sweep, free_to - free_from);
+  }
+  double radius = kRotationRadius * size;
+  for (const PlacedFinger& finger : object.fingers) {
+    const double distance = std::hypot(finger.point.x - centre.x, finger.point.y - centre.y);
+    radius = std::min(radius, std::max(kArcInsideFinger * distance, kSmallestRotationRadius * size));
+  }
+  RotationArrow rotation{centre, radius, middle - 0.5 * sweep, middle + 0.5 * sweep, !about_3};
+  if (rotation.clockwise) std::swap(rotation.from_angle, rotation.to_angle);
+  return rotation;
+}
+
+Arrow lift_arrow(const PlacedObject& object, double size) {
+  const double x = object.centre_of_gravity.x;
+  const double y = bounds_of(object.polygon).y_max + kMotionGap * size;
+  return {{x, y}, {x, y + kMotionArrow * size}};
+}
+
+Arrow slide_arrow(const PlacedObject& object, bool toward_plus_x, double size) {
+  const DiagramBounds box = bounds_of(object.polygon);
+  const double side = toward_plus_x ? 1.0 : -1.0;
+  const double x = toward_plus_x ? box.x_max + kMotionGap * size : box.x_min - kMotionGap * size;
+  const double y = object.centre_of_gravity.y;
+  return {{x, y}, {x + side * kMotionArrow * size, y}};
+}
+
+}  // namespace iglic::figure
