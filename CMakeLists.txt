@@ -90,8 +90,12 @@ target_link_libraries(iglic_io PUBLIC iglic_core
 # Drawing figures with Cairo: PNG, SVG, PDF, off-screen.
 add_library(iglic_render STATIC
   src/render/canvas.cc
+  src/render/chart_inset_painter.cc
   src/render/chart_painter.cc
   src/render/chart_renderer.cc
+  src/render/diagram_symbols.cc
+  src/render/object_diagram_painter.cc
+  src/render/object_diagram_renderer.cc
   src/render/style.cc
   src/render/surface.cc
 )

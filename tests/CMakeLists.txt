@@ -54,6 +54,7 @@ iglic_add_test(io_tests
 iglic_add_test(render_tests
   SOURCES render/canvas_test.cc
           render/chart_renderer_test.cc
+          render/object_diagram_renderer_test.cc
           render/style_test.cc
           render/surface_test.cc
   LINKS iglic_render iglic_render_guard iglic_test_support PkgConfig::Cairo)

@@ -123,4 +123,64 @@ struct ArrowStyle {
 /// The outline of a hollow arrow.
 inline constexpr double kHollowArrowOutline = 1.6;
 
+// ---- the grasp diagram ------------------------------------------------------------------
+/// The object, its outline, and the support with its hatching below.
+inline constexpr Rgb kObjectFill = hex(0xECECEC);
+inline constexpr Rgb kObjectOutline = hex(0x1a1a1a);
+inline constexpr double kObjectOutlineWidth = 1.8;
+inline constexpr double kSupportLineWidth = 1.8;
+inline constexpr Rgb kSupportHatch = hex(0x8a8a8a);
+inline constexpr double kSupportHatchWidth = 0.9;
+/// The hatching's spacing and depth below the support line.
+inline constexpr double kSupportHatchStep = 8.0;
+inline constexpr double kSupportHatchDepth = 8.0;
+/// Forces: the fingers' and the weight, drawn alike and told apart by where they start.
+inline constexpr Rgb kForce = hex(0x1a1a1a);
+inline constexpr ArrowStyle kForceArrow{2.4, 12.0, 9.0, 2.0};
+/// Lines of action, dashed, and the vertical through contact 4 that finds q, dotted.
+inline constexpr Rgb kLineOfAction = hex(0x6e6e6e);
+inline constexpr double kLineOfActionWidth = 1.0;
+inline constexpr std::array<double, 2> kLineOfActionDashes{6.0, 4.0};
+inline constexpr std::array<double, 2> kSummingVerticalDashes{1.5, 3.0};
+/// The motion squeezing starts: hollow, in its outcome's colour; dashed where it may not
+/// happen.
+inline constexpr ArrowStyle kMotionArrow{6.5, 17.0, 17.0, 2.0, true};
+inline constexpr std::array<double, 2> kUncertainMotionDashes{7.0, 4.0};
+/// The ring around a finger's contact that a warning names: Okabe and Ito's orange, dotted,
+/// so that its shape and not only its colour sets it apart.
+inline constexpr Rgb kWarning = hex(0xE69F00);
+inline constexpr double kWarningRingWidth = 2.0;
+inline constexpr std::array<double, 2> kWarningRingDashes{1.5, 3.0};
+/// Marker radii: a support contact (filled where it stays, hollow where it breaks), a
+/// finger's contact, the ring around a contact with a warning, G's quartered disc, q.
+inline constexpr double kSupportContactRadius = 5.0;
+inline constexpr double kFingerContactRadius = 3.8;
+inline constexpr double kWarningRingRadius = 8.0;
+inline constexpr double kCentreOfGravityRadius = 6.5;
+inline constexpr double kSummingPointSize = 4.5;
+inline constexpr double kDiagramMarkerOutlineWidth = 1.4;
+/// Text: names on the diagram, forces' sizes, the caption and the notes under it.
+inline constexpr double kDiagramNameFont = 12;
+inline constexpr double kDiagramForceFont = 11;
+inline constexpr double kCaptionFont = 13;
+inline constexpr double kNoteFont = 11;
+/// Room kept around the object's drawing for its labels, page units: at least this, and at
+/// the sides half the widest name, up to kMostSidePadding of the width there is.
+inline constexpr double kDiagramPadding = 26;
+inline constexpr double kMostSidePadding = 0.22;
+/// The page the diagram is laid out for: a larger page draws all of it larger, text and
+/// lines too, rather than the same text smaller beside a larger object.
+inline constexpr double kNominalDiagramWidth = 800;
+inline constexpr double kNominalDiagramHeight = 600;
+/// Names keep this much more than their padding from each other, so that two never read
+/// as one.
+inline constexpr double kLabelSpacing = 6;
+/// The chart panel: its share of the page's width, between these widths.
+inline constexpr double kPanelShare = 1.0 / 3.0;
+inline constexpr double kNarrowestPanel = 120;
+inline constexpr double kWidestPanel = 420;
+/// The panel's tick labels and its markers.
+inline constexpr double kPanelTickFont = 10;
+inline constexpr double kPanelMarkerSize = 5.0;
+
 }  // namespace iglic::render

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "iglic/core/angles.h"
+#include "render/image_probes.h"
 #include "support/run_binary.h"
 
 namespace iglic::render {
@@ -23,26 +24,6 @@ using iglic::testing::run_shell;
 // Eq. (15) written out again here, independently of the core.
 double notes_curve(double psi2, double ratio) {
   return kPi + std::atan((std::sin(psi2) - ratio) / std::cos(psi2));
-}
-
-std::uint32_t pixel(const RenderedImage& image, int x, int y) {
-  return image.rgb[static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
-                   static_cast<std::size_t>(x)];
-}
-int brightness(std::uint32_t rgb) {
-  return static_cast<int>(((rgb >> 16) & 0xffU) + ((rgb >> 8) & 0xffU) + (rgb & 0xffU)) / 3;
-}
-// The darkest pixel within `radius` of the page point (x, y) at scale 1.
-int darkest_near(const RenderedImage& image, double x, double y, int radius) {
-  int darkest = 255;
-  const int cx = static_cast<int>(std::floor(x));
-  const int cy = static_cast<int>(std::floor(y));
-  for (int dy = -radius; dy <= radius; ++dy) {
-    for (int dx = -radius; dx <= radius; ++dx) {
-      darkest = std::min(darkest, brightness(pixel(image, cx + dx, cy + dy)));
-    }
-  }
-  return darkest;
 }
 
 // A chart of the family `ratios` with no curve labels, so nothing hides a curve.

@@ -1,0 +1,94 @@
+#include "diagram_symbols.h"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <span>
+
+#include "iglic/core/angles.h"
+#include "style.h"
+
+namespace iglic::render {
+namespace {
+
+// A key's sample of a line: `width` wide in `colour`, dashed by `dashes`.
+LegendPanel::Symbol line_sample(Canvas& canvas, const Rgb& colour, double width,
+                                std::span<const double> dashes) {
+  return [&canvas, colour, width, dashes](double x, double y) {
+    canvas.set_colour(colour);
+    cairo_set_line_width(canvas.cairo(), width);
+    canvas.set_dashes(dashes);
+    cairo_move_to(canvas.cairo(), x - 9, y);
+    cairo_line_to(canvas.cairo(), x + 9, y);
+    cairo_stroke(canvas.cairo());
+    canvas.set_dashes({});
+  };
+}
+
+}  // namespace
+
+void draw_contact_disc(Canvas& canvas, PagePoint at, double radius, const Rgb& fill) {
+  cairo_t* cairo = canvas.cairo();
+  cairo_new_path(cairo);
+  cairo_arc(cairo, at.x, at.y, radius, 0, kTwoPi);
+  canvas.set_colour(fill);
+  cairo_fill_preserve(cairo);
+  canvas.set_colour(kObjectOutline);
+  cairo_set_line_width(cairo, kDiagramMarkerOutlineWidth);
+  cairo_stroke(cairo);
+}
+
+void draw_centre_of_gravity(Canvas& canvas, PagePoint at) {
+  cairo_t* cairo = canvas.cairo();
+  draw_contact_disc(canvas, at, kCentreOfGravityRadius, kWhite);
+  canvas.set_colour(kObjectOutline);
+  for (const double start : {0.0, kPi}) {
+    cairo_move_to(cairo, at.x, at.y);
+    cairo_arc(cairo, at.x, at.y, kCentreOfGravityRadius, start, start + kHalfPi);
+    cairo_close_path(cairo);
+  }
+  cairo_fill(cairo);
+}
+
+Rgb diagram_motion_colour(const figure::ObjectDiagram& diagram) {
+  return diagram.motion.outcome ? outcome_colour(*diagram.motion.outcome) : kQuietText;
+}
+
+void draw_diagram_key(Canvas& canvas, LegendPanel& key, const figure::ObjectDiagram& diagram) {
+  const bool sized = std::any_of(diagram.fingers.begin(), diagram.fingers.end(),
+                                 [](const figure::DiagramFinger& f) { return f.force_size; });
+  key.entry("finger force", sized ? "to scale, units of mg" : "direction only",
+            [&](double x, double y) {
+              canvas.draw_arrow({x - 9, y}, {x + 9, y}, kForceArrow, kForce);
+            });
+  key.entry("line of action", "",
+            line_sample(canvas, kLineOfAction, kLineOfActionWidth, kLineOfActionDashes));
+  for (const bool stays : {true, false}) {
+    const bool occurs = std::any_of(
+        diagram.contacts.begin(), diagram.contacts.end(), [&](const figure::SupportContact& c) {
+          return (c.fate == figure::ContactFate::stays) == stays;
+        });
+    if (!occurs) continue;
+    key.entry(stays ? "contact stays" : "contact breaks", "", [&canvas, stays](double x, double y) {
+      draw_contact_disc(canvas, {x, y}, 4, stays ? kObjectOutline : kWhite);
+    });
+  }
+  if (!diagram.motion.rotations.empty() || diagram.motion.translation) {
+    key.entry("motion", "when squeezed", [&](double x, double y) {
+      canvas.draw_arrow({x - 10, y}, {x + 10, y}, kMotionArrow, diagram_motion_colour(diagram));
+    });
+  }
+  if (diagram.chart && !diagram.chart->markers.empty()) {
+    const figure::ChartMarker& marker = diagram.chart->markers.front();
+    key.entry(diagram.multi_finger ? "P of a pair" : "P = (\u03c8\u2082, \u03c8\u2081)", "",
+              [&](double x, double y) {
+                canvas.draw_marker(outcome_shape(marker.outcome), x, y, 4.5,
+                                   outcome_colour(marker.outcome), kMarkerOutlineWidth);
+              });
+    key.entry("C for r = t\u2082/t\u2083", "below C: 4 can break",
+              line_sample(canvas, outcome_colour(marker.outcome), kDataCurveLineWidth,
+                          kLegendDashes));
+  }
+}
+
+}  // namespace iglic::render

@@ -1,0 +1,442 @@
+#include "object_diagram_painter.h"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "canvas.h"
+#include "chart_inset_painter.h"
+#include "diagram_symbols.h"
+#include "iglic/core/angles.h"
+#include "style.h"
+
+namespace iglic::render {
+namespace {
+
+// The page: its margin, the title's row, the gap between the object and the panel, the
+// line heights of the caption and the notes, and the most of the height they may take.
+constexpr double kMargin = 10;
+constexpr double kTitleRoom = 24;
+constexpr double kPanelGap = 16;
+constexpr double kCaptionLine = 17;
+constexpr double kNoteLine = 14;
+constexpr double kMostCaptionShare = 0.4;
+// The caption's outcome symbol, in a column of its own at the left, and its size.
+constexpr double kSymbolRoom = 20;
+constexpr double kSymbolSize = 5;
+// The chart panel's square: as wide as the panel, with room for its heading and ticks.
+constexpr double kInsetExtraHeight = 40;
+// Labels keep clear of the drawing: they test boxes this far apart along its lines, half
+// as wide as a thin line, the outline, and an arrow's head.
+constexpr double kSampleStep = 5;
+constexpr double kThinLineReach = 1.5;
+constexpr double kOutlineReach = 2.0;
+constexpr double kArcReach = 4.0;
+// The gap between a name and the point it names, and between a force's size and its arrow.
+constexpr double kNameGap = 7;
+constexpr double kForceGap = 4;
+
+// Where a label may go, tried in order: within how many rings of places around its point,
+// and over which of the drawing's lines. Staying near its point matters more than keeping
+// off a line: a name far away names the wrong thing.
+struct PlacementPass {
+  std::size_t rings{};
+  bool over_lines{};    // lines of action and the vertical through contact 4
+  bool over_outline{};  // the object's outline and the support
+  bool over_arrows{};   // forces and the motion
+};
+constexpr std::array<PlacementPass, 6> kPlacementPasses{{{2, false, false, false},
+                                                         {3, true, false, false},
+                                                         {3, true, true, false},
+                                                         {2, true, true, true},
+                                                         {kLabelRings, true, true, false},
+                                                         {kLabelRings, true, true, true}}};
+
+struct TextLine {
+  std::string text{};
+  double size{};
+  bool bold{};
+  Rgb colour{};
+  double height{};
+  double indent{};  // the caption's, past its outcome symbol
+};
+
+class ObjectDiagramPainter {
+ public:
+  ObjectDiagramPainter(Canvas& canvas, const figure::ObjectDiagram& diagram,
+                       const PageOptions& page)
+      : canvas_(canvas), cairo_(canvas.cairo()), diagram_(diagram), page_(page) {
+    lay_out_page();
+  }
+
+  PageLayout draw() {
+    canvas_.set_colour(kWhite);
+    cairo_paint(cairo_);
+    draw_title();
+    cairo_save(cairo_);
+    canvas_.clip_to(area_);
+    draw_object();
+    draw_motion();
+    draw_forces();
+    draw_markers();
+    place_labels();
+    cairo_restore(cairo_);
+    draw_caption();
+    if (diagram_.chart) draw_panel();
+    return layout_;
+  }
+
+ private:
+  // ---- page layout ------------------------------------------------------------------
+  void lay_out_page() {
+    const double top = kMargin + (diagram_.title.empty() ? 0 : kTitleRoom);
+    double right = page_.width - kMargin;
+    if (diagram_.chart) {
+      const double width = std::clamp(kPanelShare * page_.width, kNarrowestPanel, kWidestPanel);
+      panel_ = {page_.width - kMargin - width, top, page_.width - kMargin,
+                page_.height - kMargin};
+      right = panel_.x0 - kPanelGap;
+    }
+    const double bottom = page_.height - kMargin - caption_height(right - kMargin, top);
+    area_ = {kMargin, top, right, std::max(top + 40, bottom)};
+    // Half the widest name at the sides, so that a name beside a contact at the drawing's
+    // edge fits there more often.
+    canvas_.use_font(kDiagramNameFont);
+    double widest = 0;
+    for (const figure::DiagramLabel& label : diagram_.labels) {
+      if (label.kind == figure::LabelKind::name) {
+        widest = std::max(widest, canvas_.text_width(label.text));
+      }
+    }
+    const double side = std::clamp(0.5 * widest, kDiagramPadding,
+                                   kMostSidePadding * (area_.x1 - area_.x0));
+    const Box room{area_.x0 + side, area_.y0 + kDiagramPadding, area_.x1 - side,
+                   area_.y1 - kDiagramPadding};
+    const figure::DiagramBounds& w = diagram_.window;
+    const double room_width = std::max(1.0, room.x1 - room.x0);
+    const double room_height = std::max(1.0, room.y1 - room.y0);
+    // One scale for x and y. The drawing sits at the top of its room with the caption
+    // right under it, and the window widens to the room's width.
+    scale_ = std::min(room_width / (w.x_max - w.x_min), room_height / (w.y_max - w.y_min));
+    const double half_width = 0.5 * room_width / scale_;
+    const double cx = 0.5 * (w.x_min + w.x_max);
+    layout_.frame = {room.x0, room.y0, room.x1, room.y0 + (w.y_max - w.y_min) * scale_};
+    layout_.window = {cx - half_width, w.y_min, cx + half_width, w.y_max};
+    area_.y1 = layout_.frame.y1 + kDiagramPadding;
+  }
+
+  // Breaks the caption, the exact answer and the notes into lines of `width`, keeping as
+  // many notes as fit in kMostCaptionShare of the page below `top`; returns their height.
+  double caption_height(double width, double top) {
+    const auto add = [&](const std::string& text, double size, bool bold, const Rgb& colour,
+                         double line, double indent) {
+      canvas_.use_font(size, bold);
+      for (const std::string& piece : canvas_.wrapped(text, width - indent)) {
+        caption_.push_back({piece, size, bold, colour, line, indent});
+      }
+    };
+    add(diagram_.motion.caption, kCaptionFont, true, kText, kCaptionLine, kSymbolRoom);
+    if (diagram_.multi_finger) add(diagram_.multi_finger->answer, kNoteFont, false, kText, kNoteLine, 0);
+    const double most = kMostCaptionShare * (page_.height - kMargin - top);
+    const auto height = [&] {
+      double sum = 0;
+      for (const TextLine& line : caption_) sum += line.height;
+      return sum;
+    };
+    std::size_t kept = 0;
+    for (const std::string& note : diagram_.notes) {
+      const std::size_t before = caption_.size();
+      add(note, kNoteFont, false, kQuietText, kNoteLine, 0);
+      if (height() > most) {
+        caption_.resize(before);
+        break;
+      }
+      ++kept;
+    }
+    if (kept < diagram_.notes.size()) {
+      if (height() + kNoteLine > most && caption_.size() > 1) caption_.pop_back();
+      std::string more = std::to_string(diagram_.notes.size() - kept);
+      more.append(" more notes than fit here");
+      add(more, kNoteFont, false, kQuietText, kNoteLine, 0);
+    }
+    return height() + 4;
+  }
+
+  PagePoint on_page(PlanarPoint p) const { return {layout_.x_of(p.x), layout_.y_of(p.y)}; }
+
+  // Boxes along the segment from a to b, for labels to keep clear of.
+  static void sample(std::vector<Box>& boxes, PagePoint a, PagePoint b, double half) {
+    const double length = std::hypot(b.x - a.x, b.y - a.y);
+    const int steps = std::max(1, static_cast<int>(std::ceil(length / kSampleStep)));
+    for (int i = 0; i <= steps; ++i) {
+      const double t = static_cast<double>(i) / steps;
+      const double x = a.x + t * (b.x - a.x);
+      const double y = a.y + t * (b.y - a.y);
+      boxes.push_back({x - half, y - half, x + half, y + half});
+    }
+  }
+
+  void draw_title() {
+    if (diagram_.title.empty()) return;
+    canvas_.use_font(kTitleFont, true);
+    const std::string title = canvas_.fitted(diagram_.title, page_.width - 2 * kMargin);
+    layout_.labels.push_back(
+        canvas_.show_text(title, 0.5 * page_.width, kMargin + 15, 0.5, kText));
+  }
+
+  // ---- the object -------------------------------------------------------------------
+  void draw_object() {
+    std::vector<PagePoint> outline;
+    for (const PlanarPoint& v : diagram_.polygon.vertices) outline.push_back(on_page(v));
+    canvas_.trace_polygon(outline);
+    canvas_.set_colour(kObjectFill);
+    cairo_fill(cairo_);
+
+    // The support: a line with hatching below it, as mechanics draws a fixed surface.
+    const double y = layout_.y_of(diagram_.support_height);
+    const double x0 = layout_.x_of(diagram_.support_x_min);
+    const double x1 = layout_.x_of(diagram_.support_x_max);
+    canvas_.set_colour(kSupportHatch);
+    cairo_set_line_width(cairo_, kSupportHatchWidth);
+    for (double x = x0 + kSupportHatchDepth; x <= x1; x += kSupportHatchStep) {
+      cairo_move_to(cairo_, x, y);
+      cairo_line_to(cairo_, x - kSupportHatchDepth, y + kSupportHatchDepth);
+    }
+    cairo_stroke(cairo_);
+    canvas_.set_colour(kObjectOutline);
+    cairo_set_line_width(cairo_, kSupportLineWidth);
+    cairo_move_to(cairo_, x0, y);
+    cairo_line_to(cairo_, x1, y);
+    cairo_stroke(cairo_);
+    firm_.push_back({x0, y - 1, x1, y + kSupportHatchDepth});
+
+    // Lines of action under the outline, so that the object's shape stays crisp.
+    canvas_.set_colour(kLineOfAction);
+    cairo_set_line_width(cairo_, kLineOfActionWidth);
+    canvas_.set_dashes(kLineOfActionDashes);
+    for (const figure::DiagramFinger& finger : diagram_.fingers) {
+      const PagePoint a = on_page(finger.line_of_action.start);
+      const PagePoint b = on_page(finger.line_of_action.end);
+      cairo_move_to(cairo_, a.x, a.y);
+      cairo_line_to(cairo_, b.x, b.y);
+      sample(soft_, a, b, kThinLineReach);
+    }
+    cairo_stroke(cairo_);
+    if (diagram_.summing_vertical) {
+      const PagePoint a = on_page(diagram_.summing_vertical->start);
+      const PagePoint b = on_page(diagram_.summing_vertical->end);
+      canvas_.set_dashes(kSummingVerticalDashes);
+      cairo_move_to(cairo_, a.x, a.y);
+      cairo_line_to(cairo_, b.x, b.y);
+      cairo_stroke(cairo_);
+      sample(soft_, a, b, kThinLineReach);
+    }
+    canvas_.set_dashes({});
+
+    canvas_.trace_polygon(outline);
+    canvas_.set_colour(kObjectOutline);
+    cairo_set_line_width(cairo_, kObjectOutlineWidth);
+    cairo_set_line_join(cairo_, CAIRO_LINE_JOIN_ROUND);
+    cairo_stroke(cairo_);
+    for (std::size_t i = 0; i < outline.size(); ++i) {
+      sample(firm_, outline[i], outline[(i + 1) % outline.size()], kOutlineReach);
+    }
+  }
+
+  Rgb motion_colour() const { return diagram_motion_colour(diagram_); }
+
+  void draw_motion() {
+    const figure::PredictedMotion& motion = diagram_.motion;
+    // Two rotations are the two that may happen: dashed, since neither is certain.
+    const std::span<const double> dashes =
+        motion.rotations.size() > 1 ? std::span<const double>(kUncertainMotionDashes)
+                                    : std::span<const double>();
+    for (const figure::RotationArrow& rotation : motion.rotations) {
+      const PagePoint centre = on_page(rotation.pivot);
+      const double radius = rotation.radius * scale_;
+      canvas_.draw_arc_arrow(centre, radius, rotation.from_angle, rotation.to_angle,
+                             kMotionArrow, motion_colour(), dashes);
+      constexpr int kSamples = 24;
+      for (int i = 0; i < kSamples; ++i) {
+        const auto at = [&](int k) {
+          const double angle = rotation.from_angle + (rotation.to_angle - rotation.from_angle) *
+                                                         static_cast<double>(k) / kSamples;
+          return PagePoint{centre.x + radius * std::cos(angle), centre.y - radius * std::sin(angle)};
+        };
+        sample(hard_, at(i), at(i + 1), kArcReach);
+      }
+    }
+    if (motion.translation) draw_straight(*motion.translation, kMotionArrow, motion_colour());
+  }
+
+  void draw_straight(const figure::Arrow& arrow, const ArrowStyle& style, const Rgb& colour) {
+    const PagePoint tail = on_page(arrow.tail);
+    const PagePoint tip = on_page(arrow.tip);
+    canvas_.draw_arrow(tail, tip, style, colour);
+    sample(hard_, tail, tip, 0.5 * style.head_width);
+  }
+
+  void draw_forces() {
+    draw_straight(diagram_.weight, kForceArrow, kForce);
+    for (const figure::DiagramFinger& finger : diagram_.fingers) {
+      if (finger.force) draw_straight(*finger.force, kForceArrow, kForce);
+    }
+  }
+
+  void mark(PagePoint at, double radius) {
+    markers_.push_back({at.x - radius - 1, at.y - radius - 1, at.x + radius + 1, at.y + radius + 1});
+  }
+
+  void draw_markers() {
+    for (const figure::SupportContact& contact : diagram_.contacts) {
+      const PagePoint at = on_page(contact.point);
+      draw_contact_disc(canvas_, at, kSupportContactRadius,
+                contact.fate == figure::ContactFate::stays ? kObjectOutline : kWhite);
+      mark(at, kSupportContactRadius);
+    }
+    for (const figure::DiagramFinger& finger : diagram_.fingers) {
+      const PagePoint at = on_page(finger.contact);
+      draw_contact_disc(canvas_, at, kFingerContactRadius, kForce);
+      mark(at, kFingerContactRadius);
+      if (!finger.warned) continue;
+      // A warning rings the contact: its shape, not only a colour, says "look at the notes".
+      cairo_new_path(cairo_);
+      cairo_arc(cairo_, at.x, at.y, kWarningRingRadius, 0, kTwoPi);
+      canvas_.set_colour(kWarning);
+      cairo_set_line_width(cairo_, kWarningRingWidth);
+      canvas_.set_dashes(kWarningRingDashes);
+      cairo_stroke(cairo_);
+      canvas_.set_dashes({});
+      mark(at, kWarningRingRadius);
+    }
+    const PagePoint g = on_page(diagram_.centre_of_gravity);
+    draw_centre_of_gravity(canvas_, g);
+    mark(g, kCentreOfGravityRadius);
+    if (diagram_.summing_point) {
+      const PagePoint q = on_page(*diagram_.summing_point);
+      canvas_.draw_marker(Shape::cross, q.x, q.y, kSummingPointSize, kText, 0);
+      mark(q, kSummingPointSize);
+    }
+  }
+
+  // ---- labels -----------------------------------------------------------------------
+  // Each name takes the first place around its point that the first pass of
+  // kPlacementPasses that has one allows. A name with no free place at all is left off
+  // rather than drawn over another.
+  void place_labels() {
+    LabelPlacement placement(area_, markers_);
+    const auto hides = [](const Box& box, const std::vector<Box>& drawn) {
+      return std::any_of(drawn.begin(), drawn.end(),
+                         [&](const Box& other) { return overlaps(box, other); });
+    };
+    for (const figure::DiagramLabel& label : diagram_.labels) {
+      const bool name = label.kind == figure::LabelKind::name;
+      canvas_.use_font(name ? kDiagramNameFont : kDiagramForceFont);
+      const PagePoint at = on_page(label.anchor);
+      const std::vector<Label> places = canvas_.labels_around(
+          label.text, at.x, at.y, label.direction, name ? kNameGap : kForceGap, kText);
+      for (const PlacementPass& pass : kPlacementPasses) {
+        const std::span<const Label> ring(places.data(), pass.rings * kLabelsPerRing);
+        const bool placed = placement.place_first_free(ring, [&](const Label& candidate) {
+          return (pass.over_arrows || !hides(candidate.box, hard_)) &&
+                 (pass.over_outline || !hides(candidate.box, firm_)) &&
+                 (pass.over_lines || !hides(candidate.box, soft_)) &&
+                 !hides(grown(candidate.box, kLabelSpacing), named_);
+        });
+        if (placed) break;
+      }
+      named_.clear();
+      for (const Label& placed : placement.labels()) named_.push_back(placed.box);
+    }
+    canvas_.paint_backdrops(placement.labels());
+    canvas_.show_labels(placement.labels());
+    for (const Label& label : placement.labels()) layout_.labels.push_back(label.box);
+  }
+
+  // ---- the caption and the panel ----------------------------------------------------
+  void draw_caption() {
+    double y = area_.y1 + 4;
+    for (std::size_t i = 0; i < caption_.size(); ++i) {
+      const TextLine& line = caption_[i];
+      canvas_.use_font(line.size, line.bold);
+      y += line.height;
+      const double baseline = y - 4;
+      Box box = canvas_.show_text(line.text, kMargin + line.indent, baseline, 0.0, line.colour);
+      if (i == 0 && diagram_.motion.outcome) {
+        // The outcome's marker, as on the chart, centred on the caption's capitals.
+        const Outcome outcome = *diagram_.motion.outcome;
+        const double middle = baseline - 0.5 * (box.y1 - box.y0 - 2 * (box.y1 - baseline));
+        canvas_.draw_marker(outcome_shape(outcome), kMargin + 0.5 * kSymbolRoom - 2, middle,
+                            kSymbolSize, outcome_colour(outcome), kMarkerOutlineWidth);
+        box.x0 = kMargin;
+      }
+      layout_.labels.push_back(box);
+    }
+  }
+
+  void draw_panel() {
+    const Box inset = paint_chart_inset(
+        canvas_, *diagram_.chart,
+        {panel_.x0, panel_.y0, panel_.x1,
+         std::min(panel_.y1, panel_.y0 + (panel_.x1 - panel_.x0) + kInsetExtraHeight)});
+    layout_.labels.push_back(inset);
+    double top = inset.y1 + 8;
+    if (!diagram_.chart_note.empty()) {
+      canvas_.use_font(kNoteFont);
+      for (const std::string& line : canvas_.wrapped(diagram_.chart_note, panel_.x1 - panel_.x0)) {
+        top += kNoteLine;
+        layout_.labels.push_back(canvas_.show_text(line, panel_.x0, top - 3, 0.0, kQuietText));
+      }
+      top += 6;
+    }
+    std::vector<Box> drawn;
+    LegendPanel key(canvas_, {panel_.x0, top, panel_.x1, panel_.y1}, panel_.y1, drawn);
+    if (key.heading("Key")) draw_diagram_key(canvas_, key, diagram_);
+    key.finish();
+    layout_.labels.push_back(drawn.back());  // the whole key, symbols and all
+  }
+
+  Canvas& canvas_;
+  cairo_t* cairo_;
+  const figure::ObjectDiagram& diagram_;
+  PageOptions page_;
+  PageLayout layout_{};
+  Box area_{};   // where the object and its labels go
+  Box panel_{};  // the chart and the key
+  double scale_{1};  // page units per length unit
+  std::vector<TextLine> caption_;
+  // What labels keep clear of: markers always; as room runs out they may cover lines of
+  // action (soft), then the outline and the support (firm), and last arrows (hard).
+  std::vector<Box> markers_;
+  std::vector<Box> soft_;
+  std::vector<Box> firm_;
+  std::vector<Box> hard_;
+  std::vector<Box> named_;  // the labels placed so far
+};
+
+}  // namespace
+
+PageLayout paint_object_diagram(Canvas& canvas, const figure::ObjectDiagram& diagram,
+                                const PageOptions& page) {
+  const double enlarge = std::max(1.0, std::min(page.width / kNominalDiagramWidth,
+                                                page.height / kNominalDiagramHeight));
+  PageOptions drawn = page;
+  drawn.width /= enlarge;
+  drawn.height /= enlarge;
+  cairo_save(canvas.cairo());
+  cairo_scale(canvas.cairo(), enlarge, enlarge);
+  PageLayout layout = ObjectDiagramPainter(canvas, diagram, drawn).draw();
+  cairo_restore(canvas.cairo());
+  const auto enlarged = [&](const Box& box) {
+    return Box{box.x0 * enlarge, box.y0 * enlarge, box.x1 * enlarge, box.y1 * enlarge};
+  };
+  layout.frame = enlarged(layout.frame);
+  for (Box& box : layout.labels) box = enlarged(box);
+  return layout;
+}
+
+}  // namespace iglic::render

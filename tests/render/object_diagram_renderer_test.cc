@@ -1,0 +1,220 @@
+// The grasp diagram drawn (render/object_diagram_renderer.h): the same bytes for the same
+// diagram, the object at one scale in x and y where its coordinates put it, the arrows'
+// tips where the forces point, everything on the page, no label over another, and the
+// chart panel on the right unless it is turned off.
+
+#include "iglic/render/object_diagram_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "canvas.h"
+#include "figure/diagram_fixtures.h"
+#include "iglic/core/angles.h"
+#include "render/image_probes.h"
+#include "style.h"
+
+namespace iglic::render {
+namespace {
+
+using test::diagram_of;
+
+PageOptions page_of(double width, double height) {
+  PageOptions page;
+  page.width = width;
+  page.height = height;
+  return page;
+}
+
+// The diagrams of the paper's objects, a jam, a slide and three fingers.
+std::vector<figure::ObjectDiagram> sample_diagrams() {
+  ObjectDescription sliding = test::rectangle();
+  sliding.fingers[1].normal_angle = kPi;
+  ObjectDescription warned = test::paper_p2();
+  warned.fingers[1].where = EdgePosition{5, 0.97};
+  return {diagram_of(test::paper_p1()),      diagram_of(test::paper_p2()),
+          diagram_of(test::trapezoid()),     diagram_of(sliding),
+          diagram_of(test::undercut(false)), diagram_of(test::undercut(true)),
+          diagram_of(warned)};
+}
+
+// P1 with nothing but its geometry, so that pixels are the object's and its arrows' only.
+figure::ObjectDiagram bare_p1() {
+  figure::ObjectDiagramOptions options;
+  options.chart_panel = false;
+  options.title = "";
+  figure::ObjectDiagram diagram = diagram_of(test::paper_p1(), options);
+  diagram.labels.clear();
+  diagram.notes.clear();
+  diagram.motion.caption.clear();
+  return diagram;
+}
+
+// The same diagram and page give the same bytes, PNG and PDF, within one process (SVG ids
+// count on per process, so its bytes repeat from run to run, as the golden outputs check).
+TEST(RenderObjectDiagram, SameDiagramSameBytes) {
+  const figure::ObjectDiagram diagram = diagram_of(test::undercut(true));
+  for (const ImageFormat format : {ImageFormat::png, ImageFormat::pdf}) {
+    const RenderResult first = render_object_diagram(diagram, {}, format);
+    const RenderResult second = render_object_diagram(diagram, {}, format);
+    ASSERT_EQ(first.error, "") << image_format_name(format);
+    EXPECT_FALSE(first.bytes.empty());
+    EXPECT_TRUE(first.bytes == second.bytes) << image_format_name(format);
+  }
+}
+
+// x and y have one scale, so the object keeps its shape: P1's 4 by 5 block spans 4 and 5
+// times that scale, its top above its base (y up), and its outline is dark exactly at the
+// pixels its vertices map to.
+TEST(RenderObjectDiagram, VerticesMapToTheirPixelsAtOneScale) {
+  const figure::ObjectDiagram diagram = bare_p1();
+  for (const PageOptions& page : {page_of(800, 600), page_of(400, 300), page_of(1000, 400)}) {
+    const RenderedImage image = render_object_diagram_image(diagram, page);
+    const PageLayout& layout = image.layout;
+    const double across = (layout.frame.x1 - layout.frame.x0) / (layout.window.x1 - layout.window.x0);
+    const double up = (layout.frame.y1 - layout.frame.y0) / (layout.window.y1 - layout.window.y0);
+    EXPECT_NEAR(across, up, 1e-9 * across);
+    EXPECT_NEAR(layout.x_of(4) - layout.x_of(0), 4 * across, 1e-9 * across);
+    EXPECT_NEAR(layout.y_of(0) - layout.y_of(5), 5 * across, 1e-9 * across);
+    for (const PlanarPoint& v : diagram.polygon.vertices) {
+      if (v.y == diagram.support_height) continue;  // under the support contacts' discs
+      EXPECT_LT(darkest_near(image, layout.x_of(v.x), layout.y_of(v.y), 1), 90)
+          << page.width << ": " << v.x << ", " << v.y;
+    }
+    // The middle of the cut corner's edge is on the outline; a little inside is the fill.
+    const double x = layout.x_of(1.0);
+    const double y = layout.y_of(4.0);
+    EXPECT_LT(darkest_near(image, x, y, 1), 90);
+    EXPECT_EQ(pixel(image, static_cast<int>(x + 0.3 * across), static_cast<int>(y + 0.1 * across)),
+              0xECECECU);
+  }
+}
+
+// Each force's arrowhead ends where the force points: dark just short of the tip along the
+// arrow, and no darker than the line of action beyond it.
+TEST(RenderObjectDiagram, ArrowTipsAreWhereTheForcesPoint) {
+  const figure::ObjectDiagram diagram = bare_p1();
+  const RenderedImage image = render_object_diagram_image(diagram, {});
+  const PageLayout& layout = image.layout;
+  for (const figure::DiagramFinger& finger : diagram.fingers) {
+    ASSERT_TRUE(finger.force);
+    const double tip_x = layout.x_of(finger.force->tip.x);
+    const double tip_y = layout.y_of(finger.force->tip.y);
+    // Along the arrow on the page: y runs down.
+    const double ux = std::cos(finger.normal_angle);
+    const double uy = -std::sin(finger.normal_angle);
+    EXPECT_LT(darkest_near(image, tip_x - 3 * ux, tip_y - 3 * uy, 0), 60);
+    // Beside the head's base: the head is wider than the shaft.
+    const double bx = tip_x - 10 * ux - 3 * uy;
+    const double by = tip_y - 10 * uy + 3 * ux;
+    EXPECT_LT(darkest_near(image, bx, by, 0), 100);
+    // Beyond the tip, off the line of action: the object's fill or the page.
+    EXPECT_GT(darkest_near(image, tip_x + 6 * ux - 4 * uy, tip_y + 6 * uy + 4 * ux, 1), 200);
+  }
+}
+
+// Nothing is drawn outside the page: a border of white all round at every size, and every
+// label, the frame and the window's corners on the page.
+TEST(RenderObjectDiagram, NothingIsDrawnOutsideThePage) {
+  for (const figure::ObjectDiagram& diagram : sample_diagrams()) {
+    for (const PageOptions& page : {page_of(400, 300), page_of(800, 600), page_of(300, 600)}) {
+      const RenderedImage image = render_object_diagram_image(diagram, page);
+      int stray = 0;
+      for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+          const bool border = x < 3 || y < 3 || x >= image.width - 3 || y >= image.height - 3;
+          if (border && pixel(image, x, y) != 0xFFFFFFU) ++stray;
+        }
+      }
+      EXPECT_EQ(stray, 0) << diagram.title << " at " << page.width;
+      const Box whole{0, 0, page.width, page.height};
+      EXPECT_TRUE(contains(whole, image.layout.frame));
+      for (const Box& box : image.layout.labels) EXPECT_TRUE(contains(whole, box));
+    }
+  }
+}
+
+// No two labels overlap, at any page size: names on the object, the caption and notes,
+// the title, the chart panel and the key.
+TEST(RenderObjectDiagram, LabelsDoNotOverlap) {
+  for (const figure::ObjectDiagram& diagram : sample_diagrams()) {
+    for (const PageOptions& page : {page_of(400, 300), page_of(800, 600), page_of(1600, 1200)}) {
+      const PageLayout layout = render_object_diagram_image(diagram, page).layout;
+      for (std::size_t i = 0; i < layout.labels.size(); ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+          EXPECT_FALSE(overlaps(layout.labels[i], layout.labels[j]))
+              << diagram.title << " at " << page.width << ": labels " << i << " and " << j;
+        }
+      }
+    }
+  }
+}
+
+// At 800 by 600 every name finds a place near the point it names.
+TEST(RenderObjectDiagram, EveryNameIsPlacedNearItsPoint) {
+  for (const figure::ObjectDiagram& diagram : sample_diagrams()) {
+    const PageLayout layout = render_object_diagram_image(diagram, {}).layout;
+    for (const figure::DiagramLabel& label : diagram.labels) {
+      const double x = layout.x_of(label.anchor.x);
+      const double y = layout.y_of(label.anchor.y);
+      const bool near = std::any_of(layout.labels.begin(), layout.labels.end(), [&](const Box& b) {
+        const double dx = std::max({b.x0 - x, 0.0, x - b.x1});
+        const double dy = std::max({b.y0 - y, 0.0, y - b.y1});
+        return std::hypot(dx, dy) < 60;
+      });
+      EXPECT_TRUE(near) << diagram.title << ": " << label.text;
+    }
+  }
+}
+
+// The support contacts differ by fill, not colour alone: P1's contact 3 stays (filled,
+// dark at its centre) and contact 4 breaks (hollow, white at its centre).
+TEST(RenderObjectDiagram, ContactsThatStayAreFilledAndThoseThatBreakHollow) {
+  const figure::ObjectDiagram diagram = bare_p1();
+  const RenderedImage image = render_object_diagram_image(diagram, {});
+  const PlanarPoint three = diagram.contacts[0].point;
+  const PlanarPoint four = diagram.contacts[1].point;
+  EXPECT_LT(brightness(pixel(image, static_cast<int>(image.layout.x_of(three.x)),
+                             static_cast<int>(image.layout.y_of(three.y)))),
+            60);
+  EXPECT_EQ(pixel(image, static_cast<int>(image.layout.x_of(four.x)),
+                  static_cast<int>(image.layout.y_of(four.y)) - 1),
+            0xFFFFFFU);
+}
+
+// The chart panel takes the right third of the page; without it the object has the whole
+// width.
+TEST(RenderObjectDiagram, ChartPanelTakesTheRightThird) {
+  const PageLayout with = render_object_diagram_image(diagram_of(test::paper_p1()), {}).layout;
+  EXPECT_LT(with.frame.x1, 800 * 0.7);
+  const bool panel = std::any_of(with.labels.begin(), with.labels.end(), [](const Box& box) {
+    return box.x0 > 800 * 0.6 && box.y1 - box.y0 > 150;  // the chart's square with its ticks
+  });
+  EXPECT_TRUE(panel);
+  figure::ObjectDiagramOptions off;
+  off.chart_panel = false;
+  const PageLayout without = render_object_diagram_image(diagram_of(test::paper_p1(), off), {}).layout;
+  EXPECT_GT(without.frame.x1, 800 * 0.9);
+}
+
+// A page larger than 800 by 600 draws the same picture larger, text and all: at twice the
+// size every box is twice as large.
+TEST(RenderObjectDiagram, LargerPageDrawsTheSamePictureLarger) {
+  const figure::ObjectDiagram diagram = diagram_of(test::paper_p2());
+  const PageLayout nominal = render_object_diagram_image(diagram, {}).layout;
+  const PageLayout large = render_object_diagram_image(diagram, page_of(1600, 1200)).layout;
+  EXPECT_NEAR(large.frame.x0, 2 * nominal.frame.x0, 1e-9);
+  EXPECT_NEAR(large.frame.y1, 2 * nominal.frame.y1, 1e-9);
+  ASSERT_EQ(large.labels.size(), nominal.labels.size());
+  for (std::size_t i = 0; i < large.labels.size(); ++i) {
+    EXPECT_NEAR(large.labels[i].x1, 2 * nominal.labels[i].x1, 1e-9) << i;
+  }
+  EXPECT_DOUBLE_EQ(large.window.x0, nominal.window.x0);
+}
+
+}  // namespace
+}  // namespace iglic::render
