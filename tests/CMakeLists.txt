@@ -44,13 +44,21 @@ iglic_add_test(figure_tests
 target_include_directories(figure_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 iglic_add_test(io_tests
   SOURCES io/atomic_file_test.cc
+          io/csv_table_test.cc
           io/explain_test.cc
           io/number_text_test.cc
           io/grasp_reader_test.cc
+          io/grasp_record_reader_test.cc
+          io/json_stream_test.cc
+          io/record_fields_test.cc
           io/result_writer_test.cc
           io/streams_test.cc
+          io/text_quote_test.cc
   # nlohmann-json reads the writers' output back, independently of iglic's own readers.
   LINKS iglic_io iglic_io_guard iglic_test_support nlohmann_json::nlohmann_json)
+# The io layer's own parts (the CSV table, the JSON stream) are tested at their private
+# interfaces too.
+target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 iglic_add_test(render_tests
   SOURCES render/canvas_test.cc
           render/chart_renderer_test.cc
@@ -83,6 +91,10 @@ add_test(NAME includes_use_include_roots
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_includes.cmake)
 
 # Output bytes are deliberate: every recorded run must hash as tests/golden/outputs.sha256.
-add_test(NAME golden_outputs
-  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-golden.sh $<TARGET_FILE:iglic>)
-set_tests_properties(golden_outputs PROPERTIES TIMEOUT 600)
+# Not in the sanitizer build: scripts/test.sh checks that its binary gives the Release
+# binary's bytes on the same runs (scripts/check-build-determinism.sh).
+if(NOT IGLIC_SANITIZE)
+  add_test(NAME golden_outputs
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-golden.sh $<TARGET_FILE:iglic>)
+  set_tests_properties(golden_outputs PROPERTIES TIMEOUT 600)
+endif()

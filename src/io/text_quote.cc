@@ -58,10 +58,8 @@ std::string quote_for_message(std::string_view text, std::size_t longest) {
   for (const char c : text) {
     const auto byte = static_cast<unsigned char>(c);
     if (byte < 0x20 || byte == 0x7F || (byte >= 0x80 && !keep_non_ascii)) {
-      constexpr std::string_view kHex = "0123456789abcdef";
       quoted += "\\x";
-      quoted += kHex[byte >> 4];
-      quoted += kHex[byte & 0xF];
+      append_hex_digits(quoted, byte);
     } else if (c == '"' || c == '\\') {
       quoted += '\\';
       quoted += c;
@@ -71,6 +69,21 @@ std::string quote_for_message(std::string_view text, std::size_t longest) {
   }
   quoted += cut ? "\"..." : "\"";
   return quoted;
+}
+
+std::string join_for_message(std::span<const std::string_view> names) {
+  std::string joined;
+  for (const std::string_view name : names) {
+    if (!joined.empty()) joined.append(", ");
+    joined.append(name);
+  }
+  return joined;
+}
+
+void append_hex_digits(std::string& out, unsigned char byte) {
+  constexpr std::string_view kHex = "0123456789abcdef";
+  out += kHex[byte >> 4];
+  out += kHex[byte & 0xF];
 }
 
 }  // namespace iglic::io
