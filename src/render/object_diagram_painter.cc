@@ -42,16 +42,18 @@ constexpr double kForceGap = 4;
 
 // Where a label may go, tried in order: within how many rings of places around its point,
 // and over which of the drawing's lines. Staying near its point matters more than keeping
-// off a line: a name far away names the wrong thing.
+// off a line: a name far away names the wrong thing. Only a name may go farther than three
+// rings out; a force's size that far from its arrow would seem another's, and is left off.
 struct PlacementPass {
   std::size_t rings{};
   bool over_lines{};    // lines of action and the vertical through contact 4
   bool over_outline{};  // the object's outline and the support
   bool over_arrows{};   // forces and the motion
 };
+constexpr std::size_t kNearRings = 3;
 constexpr std::array<PlacementPass, 6> kPlacementPasses{{{2, false, false, false},
-                                                         {3, true, false, false},
-                                                         {3, true, true, false},
+                                                         {kNearRings, true, false, false},
+                                                         {kNearRings, true, true, false},
                                                          {2, true, true, true},
                                                          {kLabelRings, true, true, false},
                                                          {kLabelRings, true, true, true}}};
@@ -147,20 +149,22 @@ class ObjectDiagramPainter {
       for (const TextLine& line : caption_) sum += line.height;
       return sum;
     };
+    // Whole notes only, as many as fit, and where some do not, one line more that says so;
+    // the caption and the answer are always shown.
     std::size_t kept = 0;
     for (const std::string& note : diagram_.notes) {
-      const std::size_t before = caption_.size();
+      const std::size_t start = caption_.size();
       add(note, kNoteFont, false, kQuietText, kNoteLine, 0);
       if (height() > most) {
-        caption_.resize(before);
+        caption_.resize(start);
         break;
       }
       ++kept;
     }
     if (kept < diagram_.notes.size()) {
-      if (height() + kNoteLine > most && caption_.size() > 1) caption_.pop_back();
-      std::string more = std::to_string(diagram_.notes.size() - kept);
-      more.append(" more notes than fit here");
+      const std::size_t left_off = diagram_.notes.size() - kept;
+      std::string more = std::to_string(left_off);
+      more.append(left_off == 1 ? " more note does not fit here" : " more notes do not fit here");
       add(more, kNoteFont, false, kQuietText, kNoteLine, 0);
     }
     return height() + 4;
@@ -340,6 +344,7 @@ class ObjectDiagramPainter {
       const std::vector<Label> places = canvas_.labels_around(
           label.text, at.x, at.y, label.direction, name ? kNameGap : kForceGap, kText);
       for (const PlacementPass& pass : kPlacementPasses) {
+        if (!name && pass.rings > kNearRings) break;
         const std::span<const Label> ring(places.data(), pass.rings * kLabelsPerRing);
         const bool placed = placement.place_first_free(ring, [&](const Label& candidate) {
           return (pass.over_arrows || !hides(candidate.box, hard_)) &&
