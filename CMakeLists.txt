@@ -118,6 +118,7 @@ add_executable(iglic
   cli/chart_command.cc
   cli/chart_options.cc
   cli/classify_command.cc
+  cli/draw_command.cc
   cli/image_output.cc
   cli/messages.cc
   cli/output_target.cc

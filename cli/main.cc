@@ -12,6 +12,7 @@
 #include "angle_arguments.h"
 #include "chart_command.h"
 #include "classify_command.h"
+#include "draw_command.h"
 #include "exit_status.h"
 #include "iglic/io/atomic_file.h"
 #include "plot_command.h"
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
         iglic::cli::add_classify_command(app),
         iglic::cli::add_plot_command(app),
         iglic::cli::add_chart_command(app),
+        iglic::cli::add_draw_command(app),
     };
 
     std::vector<std::string_view> negative_value_options;
