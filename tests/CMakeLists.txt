@@ -78,6 +78,9 @@ iglic_add_test(cli_tests
 iglic_add_test(plot_tests
   SOURCES cli/plot_command_test.cc
   LINKS iglic_test_support)
+iglic_add_test(draw_tests
+  SOURCES cli/draw_command_test.cc
+  LINKS iglic_test_support)
 
 # The layers hold: each probe is a file of one layer that includes what the layer must not
 # use, and must fail to compile, for the guard's reason or because the header is not on the
