@@ -30,6 +30,9 @@ constexpr double kSymbolRoom = 20;
 constexpr double kSymbolSize = 5;
 // The chart panel's square: as wide as the panel, with room for its heading and ticks.
 constexpr double kInsetExtraHeight = 40;
+// A page this much taller than wide puts the panel under the caption, the chart beside its
+// key: beside the object, the panel would leave it a narrow strip of a tall page.
+constexpr double kPortraitAspect = 1.25;
 // Labels keep clear of the drawing: they test boxes this far apart along its lines, half
 // as wide as a thin line, the outline, and an arrow's head.
 constexpr double kSampleStep = 5;
@@ -97,13 +100,20 @@ class ObjectDiagramPainter {
   void lay_out_page() {
     const double top = kMargin + (diagram_.title.empty() ? 0 : kTitleRoom);
     double right = page_.width - kMargin;
-    if (diagram_.chart) {
-      const double width = std::clamp(kPanelShare * page_.width, kNarrowestPanel, kWidestPanel);
-      panel_ = {page_.width - kMargin - width, top, page_.width - kMargin,
+    double below = 0;  // the panel's room under the caption, on a portrait page
+    portrait_ = diagram_.chart && page_.height > kPortraitAspect * page_.width;
+    if (portrait_) {
+      chart_side_ = std::clamp(0.5 * (page_.width - 2 * kMargin - kPanelGap), kNarrowestPanel,
+                               kWidestPanel);
+      below = kPanelGap + chart_side_ + kInsetExtraHeight;
+    } else if (diagram_.chart) {
+      chart_side_ = std::clamp(kPanelShare * page_.width, kNarrowestPanel, kWidestPanel);
+      panel_ = {page_.width - kMargin - chart_side_, top, page_.width - kMargin,
                 page_.height - kMargin};
       right = panel_.x0 - kPanelGap;
     }
-    const double bottom = page_.height - kMargin - caption_height(right - kMargin, top);
+    const double caption = caption_height(right - kMargin, top);
+    const double bottom = page_.height - kMargin - below - caption;
     area_ = {kMargin, top, right, std::max(top + 40, bottom)};
     // Half the widest name at the sides, so that a name beside a contact at the drawing's
     // edge fits there more often.
@@ -129,6 +139,11 @@ class ObjectDiagramPainter {
     layout_.frame = {room.x0, room.y0, room.x1, room.y0 + (w.y_max - w.y_min) * scale_};
     layout_.window = {cx - half_width, w.y_min, cx + half_width, w.y_max};
     area_.y1 = layout_.frame.y1 + kDiagramPadding;
+    if (portrait_) {
+      const double panel_top = area_.y1 + caption + kPanelGap;
+      panel_ = {kMargin, panel_top, page_.width - kMargin,
+                std::min(page_.height - kMargin, panel_top + chart_side_ + kInsetExtraHeight)};
+    }
   }
 
   // Breaks the caption, the exact answer and the notes into lines of `width`, keeping as
@@ -383,23 +398,27 @@ class ObjectDiagramPainter {
     }
   }
 
+  // The chart at the panel's top and its note and key below it; on a portrait page the
+  // note and key in a column to the right of the chart.
   void draw_panel() {
-    const Box inset = paint_chart_inset(
-        canvas_, *diagram_.chart,
-        {panel_.x0, panel_.y0, panel_.x1,
-         std::min(panel_.y1, panel_.y0 + (panel_.x1 - panel_.x0) + kInsetExtraHeight)});
+    const Box chart{panel_.x0, panel_.y0, panel_.x0 + chart_side_,
+                    std::min(panel_.y1, panel_.y0 + chart_side_ + kInsetExtraHeight)};
+    const Box inset = paint_chart_inset(canvas_, *diagram_.chart, chart);
     layout_.labels.push_back(inset);
-    double top = inset.y1 + 8;
+    const Box column = portrait_ ? Box{std::max(chart.x1, inset.x1) + kPanelGap, panel_.y0,
+                                       panel_.x1, panel_.y1}
+                                 : Box{panel_.x0, inset.y1 + 8, panel_.x1, panel_.y1};
+    double top = column.y0;
     if (!diagram_.chart_note.empty()) {
       canvas_.use_font(kNoteFont);
-      for (const std::string& line : canvas_.wrapped(diagram_.chart_note, panel_.x1 - panel_.x0)) {
+      for (const std::string& line : canvas_.wrapped(diagram_.chart_note, column.x1 - column.x0)) {
         top += kNoteLine;
-        layout_.labels.push_back(canvas_.show_text(line, panel_.x0, top - 3, 0.0, kQuietText));
+        layout_.labels.push_back(canvas_.show_text(line, column.x0, top - 3, 0.0, kQuietText));
       }
       top += 6;
     }
     std::vector<Box> drawn;
-    LegendPanel key(canvas_, {panel_.x0, top, panel_.x1, panel_.y1}, panel_.y1, drawn);
+    LegendPanel key(canvas_, {column.x0, top, column.x1, column.y1}, column.y1, drawn);
     if (key.heading("Key")) draw_diagram_key(canvas_, key, diagram_);
     key.finish();
     layout_.labels.push_back(drawn.back());  // the whole key, symbols and all
@@ -412,6 +431,8 @@ class ObjectDiagramPainter {
   PageLayout layout_{};
   Box area_{};   // where the object and its labels go
   Box panel_{};  // the chart and the key
+  bool portrait_{false};  // the panel under the caption rather than beside the object
+  double chart_side_{0};  // the chart's square in the panel
   double scale_{1};  // page units per length unit
   std::vector<TextLine> caption_;
   // What labels keep clear of: markers always; as room runs out they may cover lines of

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -199,6 +200,93 @@ TEST(RenderObjectDiagram, ChartPanelTakesTheRightThird) {
   off.chart_panel = false;
   const PageLayout without = render_object_diagram_image(diagram_of(test::paper_p1(), off), {}).layout;
   EXPECT_GT(without.frame.x1, 800 * 0.9);
+}
+
+// On a page much taller than wide the panel goes under the caption, the chart at its left
+// and the key beside it, so that the object has the page's width; nothing overlaps.
+TEST(RenderObjectDiagram, PortraitPagePutsThePanelUnderTheCaption) {
+  const figure::ObjectDiagram diagram = diagram_of(test::undercut(true));
+  const PageLayout layout = render_object_diagram_image(diagram, page_of(400, 900)).layout;
+  EXPECT_GT(layout.frame.x1, 400 * 0.8);
+  const auto chart = std::find_if(layout.labels.begin(), layout.labels.end(), [&](const Box& box) {
+    return box.y0 > layout.frame.y1 && box.x1 < 400 * 0.6 && box.y1 - box.y0 > 150;
+  });
+  ASSERT_NE(chart, layout.labels.end());
+  const bool key_beside = std::any_of(layout.labels.begin(), layout.labels.end(), [&](const Box& b) {
+    return b.x0 > chart->x1 && b.y0 < chart->y1 && b.y1 > chart->y0;
+  });
+  EXPECT_TRUE(key_beside);
+  for (std::size_t i = 0; i < layout.labels.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) EXPECT_FALSE(overlaps(layout.labels[i], layout.labels[j]));
+  }
+}
+
+// The caption is on the page, under the drawing, at every page size, with its outcome's words.
+TEST(RenderObjectDiagram, CaptionLiesOnThePageUnderTheDrawing) {
+  for (const figure::ObjectDiagram& diagram : sample_diagrams()) {
+    for (const PageOptions& page : {page_of(400, 300), page_of(800, 600), page_of(400, 900)}) {
+      const PageLayout layout = render_object_diagram_image(diagram, page).layout;
+      const Box whole{0, 0, page.width, page.height};
+      // The caption is the first text drawn under the drawing at the page's left margin.
+      const auto caption = std::find_if(layout.labels.begin(), layout.labels.end(), [&](const Box& b) {
+        return b.y0 >= layout.frame.y1 && b.x0 < 20;
+      });
+      ASSERT_NE(caption, layout.labels.end()) << diagram.title << " at " << page.width;
+      EXPECT_TRUE(contains(whole, *caption)) << diagram.title << " at " << page.width;
+    }
+  }
+}
+
+// Every coloured pixel has the hue of a colour of Okabe and Ito's palette (the outcomes'
+// and the warning's), blended with white or grey by antialiasing at most: no colour outside
+// the colour-blind-safe palette is drawn. Where two curves of different colours cross (the
+// pairs' curves C of three fingers), a few antialiased pixels blend the two.
+TEST(RenderObjectDiagram, ColoursComeFromTheColourBlindSafePalette) {
+  const auto hue_of = [](std::uint32_t rgb, double& saturation) {
+    const double r = ((rgb >> 16) & 0xffU) / 255.0;
+    const double g = ((rgb >> 8) & 0xffU) / 255.0;
+    const double b = (rgb & 0xffU) / 255.0;
+    const double high = std::max({r, g, b});
+    const double low = std::min({r, g, b});
+    saturation = high - low;
+    if (saturation == 0) return 0.0;
+    double hue = high == r ? std::fmod((g - b) / saturation, 6.0)
+                 : high == g ? (b - r) / saturation + 2
+                             : (r - g) / saturation + 4;
+    hue *= 60;
+    return hue < 0 ? hue + 360 : hue;
+  };
+  const auto as_hex = [](const Rgb& c) {
+    return (static_cast<std::uint32_t>(std::lround(c.red * 255)) << 16) |
+           (static_cast<std::uint32_t>(std::lround(c.green * 255)) << 8) |
+           static_cast<std::uint32_t>(std::lround(c.blue * 255));
+  };
+  std::vector<double> palette_hues;
+  std::vector<Rgb> palette{kWarning};
+  for (const Outcome outcome : kAllOutcomes) palette.push_back(outcome_colour(outcome));
+  for (const Rgb& colour : palette) {
+    double saturation = 0;
+    const double hue = hue_of(as_hex(colour), saturation);
+    if (saturation > 0.1) palette_hues.push_back(hue);
+  }
+  constexpr double kHueReach = 14;       // degrees: antialiasing's rounding on pale blends
+  constexpr double kGreyish = 24 / 255.0;  // saturations below this read as grey
+  constexpr int kCrossingPixels = 16;
+  for (const figure::ObjectDiagram& diagram : sample_diagrams()) {
+    const RenderedImage image = render_object_diagram_image(diagram, {});
+    int strays = 0;
+    for (const std::uint32_t rgb : image.rgb) {
+      double saturation = 0;
+      const double hue = hue_of(rgb, saturation);
+      if (saturation < kGreyish) continue;
+      const bool known = std::any_of(palette_hues.begin(), palette_hues.end(), [&](double h) {
+        const double apart = std::abs(hue - h);
+        return std::min(apart, 360 - apart) <= kHueReach;
+      });
+      if (!known) ++strays;
+    }
+    EXPECT_LE(strays, diagram.multi_finger ? kCrossingPixels : 0) << diagram.title;
+  }
 }
 
 // A page larger than 800 by 600 draws the same picture larger, text and all: at twice the
