@@ -320,8 +320,11 @@ class DiagramBuilder {
   ObjectDiagram finish() && {
     std::vector<DiagramLabel>& labels = diagram_.labels;
     for (const DiagramFinger& finger : diagram_.fingers) {
-      labels.push_back({finger_names_[finger.index], finger.contact, finger.normal_angle + kPi,
-                        LabelKind::name});
+      // "finger 1 (thumb)" may shorten to "finger 1", which the notes and the chart use.
+      const std::string& name = finger_names_[finger.index];
+      const std::size_t named = name.find(" (");
+      labels.push_back({name, finger.contact, finger.normal_angle + kPi, LabelKind::name,
+                        named == std::string::npos ? "" : name.substr(0, named)});
     }
     labels.push_back({"3", object_.contact_3, -0.75 * kPi, LabelKind::name});
     labels.push_back({"4", object_.contact_4, -0.25 * kPi, LabelKind::name});

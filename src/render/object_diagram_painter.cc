@@ -356,21 +356,27 @@ class ObjectDiagramPainter {
       const bool name = label.kind == figure::LabelKind::name;
       canvas_.use_font(name ? kDiagramNameFont : kDiagramForceFont);
       const PagePoint at = on_page(label.anchor);
-      const std::vector<Label> places = canvas_.labels_around(
-          label.text, at.x, at.y, label.direction, name ? kNameGap : kForceGap, kText);
-      for (const PlacementPass& pass : kPlacementPasses) {
-        if (!name && pass.rings > kNearRings) break;
-        const std::span<const Label> ring(places.data(), pass.rings * kLabelsPerRing);
-        const bool placed = placement.place_first_free(ring, [&](const Label& candidate) {
-          return (pass.over_arrows || !hides(candidate.box, hard_)) &&
-                 (pass.over_outline || !hides(candidate.box, firm_)) &&
-                 (pass.over_lines || !hides(candidate.box, soft_)) &&
-                 !hides(grown(candidate.box, kLabelSpacing), named_);
-        });
-        if (placed) break;
+      // A finger's name that finds no room at all is shortened to its role, so that every
+      // finger stays named.
+      bool placed = false;
+      for (const std::string* text : {&label.text, &label.short_text}) {
+        if (placed || text->empty()) continue;
+        const std::vector<Label> places = canvas_.labels_around(
+            *text, at.x, at.y, label.direction, name ? kNameGap : kForceGap, kText);
+        for (const PlacementPass& pass : kPlacementPasses) {
+          if (!name && pass.rings > kNearRings) break;
+          const std::span<const Label> ring(places.data(), pass.rings * kLabelsPerRing);
+          placed = placement.place_first_free(ring, [&](const Label& candidate) {
+            return (pass.over_arrows || !hides(candidate.box, hard_)) &&
+                   (pass.over_outline || !hides(candidate.box, firm_)) &&
+                   (pass.over_lines || !hides(candidate.box, soft_)) &&
+                   !hides(grown(candidate.box, kLabelSpacing), named_);
+          });
+          if (placed) break;
+        }
       }
       named_.clear();
-      for (const Label& placed : placement.labels()) named_.push_back(placed.box);
+      for (const Label& kept : placement.labels()) named_.push_back(kept.box);
     }
     canvas_.paint_backdrops(placement.labels());
     canvas_.show_labels(placement.labels());

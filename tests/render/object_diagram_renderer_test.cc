@@ -172,6 +172,28 @@ TEST(RenderObjectDiagram, EveryNameIsPlacedNearItsPoint) {
   }
 }
 
+// A finger's name too long for any place near its contact is shortened to its role, so
+// that every finger is named even on a small page.
+TEST(RenderObjectDiagram, LongFingerNamesShortenRatherThanVanish) {
+  ObjectDescription object = test::rectangle();
+  object.fingers[0].name = "the right-hand thumb of the gripper on the second arm";
+  object.fingers[1].name = "the left-hand index finger of the gripper on the first arm";
+  const figure::ObjectDiagram diagram = diagram_of(object);
+  for (const PageOptions& page : {page_of(400, 300), page_of(300, 600)}) {
+    const PageLayout layout = render_object_diagram_image(diagram, page).layout;
+    for (const figure::DiagramFinger& finger : diagram.fingers) {
+      const double x = layout.x_of(finger.contact.x);
+      const double y = layout.y_of(finger.contact.y);
+      const bool named = std::any_of(layout.labels.begin(), layout.labels.end(), [&](const Box& b) {
+        const double dx = std::max({b.x0 - x, 0.0, x - b.x1});
+        const double dy = std::max({b.y0 - y, 0.0, y - b.y1});
+        return std::hypot(dx, dy) < 40;
+      });
+      EXPECT_TRUE(named) << "finger " << finger.index << " at " << page.width;
+    }
+  }
+}
+
 // The support contacts differ by fill, not colour alone: P1's contact 3 stays (filled,
 // dark at its centre) and contact 4 breaks (hollow, white at its centre).
 TEST(RenderObjectDiagram, ContactsThatStayAreFilledAndThoseThatBreakHollow) {

@@ -78,6 +78,9 @@ struct DiagramLabel {
   /// Where to look first for room, radians counter-clockwise from +x: away from the object.
   double direction{};
   LabelKind kind{LabelKind::name};
+  /// A shorter text to place where `text` finds no room: a finger's role or index without
+  /// its name ("finger 1" for "finger 1 (thumb)"); empty where there is none.
+  std::string short_text{};
 };
 
 /// How a support contact fares when squeezing starts.
