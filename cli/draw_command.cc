@@ -8,7 +8,7 @@
 #include <variant>
 
 #include "exit_status.h"
-#include "iglic/core/contact_warnings.h"
+#include "iglic/core/object_analysis.h"
 #include "iglic/figure/object_diagram.h"
 #include "iglic/io/object_reader.h"
 #include "iglic/io/streams.h"
@@ -27,6 +27,7 @@ struct DrawOptions {
   std::optional<std::string> object{};
   std::optional<std::string> title{};
   bool no_chart{false};
+  double vertex_margin{kNearVertexFraction};
   ImageOutputOptions image{};
 };
 
@@ -95,6 +96,11 @@ std::string stem_of(const std::string& path) {
 }
 
 int run_draw(const DrawOptions& options) {
+  if (!(options.vertex_margin >= 0 && options.vertex_margin < 0.5)) {
+    print_error("--vertex-margin: " + std::to_string(options.vertex_margin) +
+                " must lie in [0, 0.5), a fraction of the edge's length");
+    return kUsageError;
+  }
   const std::string& path = options.input;
   std::string why;
   const std::optional<io::ObjectInputFormat> input_format =
@@ -163,12 +169,17 @@ int run_draw(const DrawOptions& options) {
     print_error(io::describe_object_error(visitor.place(), description, *error));
     return kBadInputData;
   }
-  const PlacedObject& object = std::get<PlacedObject>(placed);
+  // The analysis analyze reports, so that the two commands cannot disagree.
+  const ObjectAnalysis analysis =
+      analyze_object(std::get<PlacedObject>(placed), options.vertex_margin);
+  const figure::GraspAnalysis grasp =
+      analysis.two_fingers ? figure::GraspAnalysis{*analysis.two_fingers}
+                           : figure::GraspAnalysis{*analysis.fingers};
   figure::ObjectDiagramOptions diagram_options;
   diagram_options.title = options.title;
   diagram_options.chart_panel = !options.no_chart;
-  const figure::ObjectDiagram diagram = figure::object_diagram(
-      object, figure::analyze_grasp(object), contact_warnings(object), diagram_options);
+  const figure::ObjectDiagram diagram =
+      figure::object_diagram(analysis.object, grasp, analysis.warnings, diagram_options);
   const render::RenderResult rendered = render::render_object_diagram(
       diagram, page_options(options.image), destination->format);
   render::release_process_caches();  // one diagram per run
@@ -198,6 +209,10 @@ Subcommand add_draw_command(CLI::App& app) {
   command.add_option("--title", options->title,
                      "The diagram's title (default: the object's name; \"\" for none)");
   command.add_flag("--no-chart", options->no_chart, "Leave out the small chart beside the object");
+  command.add_option("--vertex-margin", options->vertex_margin,
+                     "Warn about a contact within this fraction of its edge's length from a "
+                     "vertex (default 0.05), as analyze does")
+      ->type_name("FRACTION");
   add_image_output_options(command, options->image);
   command.footer(
       "Examples:\n"

@@ -176,6 +176,20 @@ TEST(Draw, MissingInputAndUnknownExtension) {
   EXPECT_FALSE(exists(gif));
 }
 
+// --vertex-margin takes analyze's fractions of an edge, [0, 0.5), and refuses others as
+// analyze does.
+TEST(Draw, VertexMarginAsAnalyzeTakesIt) {
+  const std::string directory = objects_in("DrawVertexMargin");
+  EXPECT_EQ(run_iglic({"draw", directory + "/p1.json", "--vertex-margin", "0.2", "-o", "-"})
+                .exit_status,
+            0);
+  const ProcessResult wide =
+      run_iglic({"draw", directory + "/p1.json", "--vertex-margin", "0.5", "-o", "-"});
+  EXPECT_EQ(wide.exit_status, 1);
+  EXPECT_TRUE(contains(wide.standard_error, "--vertex-margin: ")) << wide.standard_error;
+  EXPECT_EQ(wide.standard_output, "");
+}
+
 // --width and --height set the page: a PNG of 400 by 900 pixels.
 TEST(Draw, PageSizeFromWidthAndHeight) {
   const std::string directory = objects_in("DrawPageSize");
