@@ -50,6 +50,17 @@ void draw_centre_of_gravity(Canvas& canvas, PagePoint at) {
   cairo_fill(cairo);
 }
 
+void draw_warning_ring(Canvas& canvas, PagePoint at) {
+  cairo_t* cairo = canvas.cairo();
+  cairo_new_path(cairo);
+  cairo_arc(cairo, at.x, at.y, kWarningRingRadius, 0, kTwoPi);
+  canvas.set_colour(kWarning);
+  cairo_set_line_width(cairo, kWarningRingWidth);
+  canvas.set_dashes(kWarningRingDashes);
+  cairo_stroke(cairo);
+  canvas.set_dashes({});
+}
+
 Rgb diagram_motion_colour(const figure::ObjectDiagram& diagram) {
   return diagram.motion.outcome ? outcome_colour(*diagram.motion.outcome) : kQuietText;
 }
@@ -71,6 +82,13 @@ void draw_diagram_key(Canvas& canvas, LegendPanel& key, const figure::ObjectDiag
     if (!occurs) continue;
     key.entry(stays ? "contact stays" : "contact breaks", "", [&canvas, stays](double x, double y) {
       draw_contact_disc(canvas, {x, y}, 4, stays ? kObjectOutline : kWhite);
+    });
+  }
+  if (std::any_of(diagram.fingers.begin(), diagram.fingers.end(),
+                  [](const figure::DiagramFinger& f) { return f.warned; })) {
+    key.entry("warned contact", "see the notes", [&canvas](double x, double y) {
+      draw_contact_disc(canvas, {x, y}, kFingerContactRadius, kForce);
+      draw_warning_ring(canvas, {x, y});
     });
   }
   if (!diagram.motion.rotations.empty() || diagram.motion.translation) {

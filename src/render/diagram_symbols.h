@@ -1,6 +1,7 @@
 #pragma once
 // The grasp diagram's symbols, shared by its drawing and its key: a support contact's
-// disc (filled where it stays, hollow where it breaks), G's quartered disc, the motion's
+// disc (filled where it stays, hollow where it breaks), G's quartered disc, the ring of a
+// warned contact, the motion's
 // colour, and the key that explains them beside the chart panel.
 
 #include "canvas.h"
@@ -14,11 +15,15 @@ void draw_contact_disc(Canvas& canvas, PagePoint at, double radius, const Rgb& f
 /// The centre of gravity as mechanics draws it: a disc quartered black and white.
 void draw_centre_of_gravity(Canvas& canvas, PagePoint at);
 
+/// The dotted ring about a finger's contact that a contact warning names.
+void draw_warning_ring(Canvas& canvas, PagePoint at);
+
 /// The colour the diagram's motion is drawn in: its outcome's, or kQuietText for none.
 Rgb diagram_motion_colour(const figure::ObjectDiagram& diagram);
 
 /// The key's entries for what `diagram` draws: forces, lines of action, the support
-/// contacts' fates that occur, the motion, and the chart's P and C where it has a P.
+/// contacts' fates that occur, a warned contact's ring, the motion, and the chart's P and C
+/// where it has a P.
 void draw_diagram_key(Canvas& canvas, LegendPanel& key, const figure::ObjectDiagram& diagram);
 
 }  // namespace iglic::render

@@ -323,13 +323,7 @@ class ObjectDiagramPainter {
       mark(at, kFingerContactRadius);
       if (!finger.warned) continue;
       // A warning rings the contact: its shape, not only a colour, says "look at the notes".
-      cairo_new_path(cairo_);
-      cairo_arc(cairo_, at.x, at.y, kWarningRingRadius, 0, kTwoPi);
-      canvas_.set_colour(kWarning);
-      cairo_set_line_width(cairo_, kWarningRingWidth);
-      canvas_.set_dashes(kWarningRingDashes);
-      cairo_stroke(cairo_);
-      canvas_.set_dashes({});
+      draw_warning_ring(canvas_, at);
       mark(at, kWarningRingRadius);
     }
     const PagePoint g = on_page(diagram_.centre_of_gravity);

@@ -147,10 +147,11 @@ inline constexpr std::array<double, 2> kSummingVerticalDashes{1.5, 3.0};
 inline constexpr ArrowStyle kMotionArrow{6.5, 17.0, 17.0, 2.0, true};
 inline constexpr std::array<double, 2> kUncertainMotionDashes{7.0, 4.0};
 /// The ring around a finger's contact that a warning names: Okabe and Ito's orange, dotted,
-/// so that its shape and not only its colour sets it apart.
+/// so that its shape and not only its colour sets it apart; its dots are long enough to
+/// show in greyscale, where that orange is a light grey.
 inline constexpr Rgb kWarning = hex(0xE69F00);
 inline constexpr double kWarningRingWidth = 2.0;
-inline constexpr std::array<double, 2> kWarningRingDashes{1.5, 3.0};
+inline constexpr std::array<double, 2> kWarningRingDashes{2.5, 2.0};
 /// Marker radii: a support contact (filled where it stays, hollow where it breaks), a
 /// finger's contact, the ring around a contact with a warning, G's quartered disc, q.
 inline constexpr double kSupportContactRadius = 5.0;
