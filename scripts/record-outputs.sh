@@ -7,7 +7,8 @@
 # and plotted; a generated grid of 10,780 grasps across and on the chart's boundaries; the
 # paper's figures and the bare chart in PNG, SVG and PDF; the grid's output read back; and,
 # after all of those so that their runs keep their numbers, the objects: the sample
-# analysed in every format and plotted, and the object corpus (tests/bad_inputs/objects/).
+# analysed in every format and plotted, and the object corpus (tests/bad_inputs/objects/);
+# last, the sample objects' grasp diagrams.
 #
 # Usage: scripts/record-outputs.sh IGLIC_BINARY OUTPUT_DIRECTORY
 # Used by scripts/check-build-determinism.sh and by the golden test (tests/golden/).
@@ -94,3 +95,19 @@ for input in tests/bad_inputs/objects/*; do
   run analyze "$input" --format jsonl
   run analyze "$input" --keep-going --format csv
 done
+
+# Drawings, after the objects so that their runs keep their numbers: each sample object's
+# grasp diagram, the paper's examples in every format, a tall page, no panel, and a bad
+# object (its message and status; no image).
+for object in block paper-example-16 paper-example-17 three-fingers-lift-clear \
+    u-shape-concavity block-near-vertex; do
+  run draw samples/objects.json --object "$object" -o @IMAGE.png
+done
+for format in svg pdf; do
+  run draw samples/objects.json --object paper-example-16 -o "@IMAGE.$format"
+  run draw samples/objects.json --object three-fingers-lift-clear -o "@IMAGE.$format"
+done
+run draw samples/objects.json --object paper-example-17 -o @IMAGE.png --width 400 --height 900
+run draw samples/objects.json --object u-shape-concavity --no-chart -o @IMAGE.png
+run draw samples/objects.json -o @IMAGE.png
+run draw tests/bad_inputs/objects/zero-length-edge.json -o @IMAGE.png
