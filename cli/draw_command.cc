@@ -217,7 +217,7 @@ Subcommand add_draw_command(CLI::App& app) {
   command.footer(
       "Examples:\n"
       "  iglic draw block.json -o block.png\n"
-      "  iglic draw samples/objects.json --object paper-P1 -o p1.svg\n"
+      "  iglic draw samples/objects.json --object paper-example-16 -o p1.svg\n"
       "  iglic draw objects.jsonl --object 2 --no-chart -o - > third.png\n"
       "\n"
       "The caption says what squeezing does: which support contact breaks and which way the\n"

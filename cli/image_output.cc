@@ -16,7 +16,7 @@ constexpr std::int64_t kFixedDocumentTime = 946684800;  // 2000-01-01T00:00:00Z
 
 void add_image_output_options(CLI::App& command, ImageOutputOptions& options) {
   command.add_option("-o,--output", options.output,
-                     "Write the chart to FILE (.png, .svg or .pdf; - for standard output), "
+                     "Write the image to FILE (.png, .svg or .pdf; - for standard output), "
                      "replacing it only when complete")
       ->type_name("FILE");
   command.add_option("-f,--format", options.format,

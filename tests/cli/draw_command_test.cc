@@ -59,6 +59,26 @@ TEST(Draw, WritesEachFormatByExtension) {
   }
 }
 
+// Every object of samples/objects.json draws, by name, quietly, at the default page and at
+// a tall odd one.
+TEST(Draw, EverySampleObjectDraws) {
+  const std::string directory = make_scratch_directory("DrawSamples");
+  for (const std::string name : {"block", "paper-example-16", "paper-example-17",
+                                 "three-fingers-lift-clear", "u-shape-concavity",
+                                 "block-near-vertex"}) {
+    for (const std::string size : {"800x600", "400x900"}) {
+      const std::string width = size.substr(0, 3);
+      const std::string height = size.substr(4);
+      const std::string path = directory + "/" + name + "-" + size + ".png";
+      const ProcessResult result = run_iglic({"draw", "samples/objects.json", "--object", name,
+                                              "--width", width, "--height", height, "-o", path});
+      EXPECT_EQ(result.exit_status, 0) << name << ": " << result.standard_error;
+      EXPECT_EQ(result.standard_error, "") << name;
+      EXPECT_TRUE(is_png(read_file(path))) << name;
+    }
+  }
+}
+
 // Two runs give identical bytes, in every format.
 TEST(Draw, TwoRunsGiveIdenticalBytes) {
   const std::string directory = objects_in("DrawTwoRunsIdentical");
