@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "iglic/core/angles.h"
 #include "style.h"
@@ -97,15 +99,32 @@ void draw_diagram_key(Canvas& canvas, LegendPanel& key, const figure::ObjectDiag
     });
   }
   if (diagram.chart && !diagram.chart->markers.empty()) {
-    const figure::ChartMarker& marker = diagram.chart->markers.front();
-    key.entry(diagram.multi_finger ? "P of a pair" : "P = (\u03c8\u2082, \u03c8\u2081)", "",
-              [&](double x, double y) {
-                canvas.draw_marker(outcome_shape(marker.outcome), x, y, 4.5,
-                                   outcome_colour(marker.outcome), kMarkerOutlineWidth);
-              });
-    key.entry("C for r = t\u2082/t\u2083", "below C: 4 can break",
-              line_sample(canvas, outcome_colour(marker.outcome), kDataCurveLineWidth,
-                          kLegendDashes));
+    // Pairs of fingers may fare differently: each outcome among them has its marker in the
+    // key, in the legend's order, and their curves C a neutral sample.
+    std::vector<Outcome> outcomes;
+    for (const Outcome outcome : kLegendOrder) {
+      const auto& markers = diagram.chart->markers;
+      if (std::any_of(markers.begin(), markers.end(),
+                      [&](const figure::ChartMarker& m) { return m.outcome == outcome; })) {
+        outcomes.push_back(outcome);
+      }
+    }
+    const std::string name = diagram.multi_finger ? "P of a pair" : "P = (\u03c8\u2082, \u03c8\u2081)";
+    for (const Outcome outcome : outcomes) {
+      // One line each where there are several: "P: contact 4 (right) breaks".
+      key.entry(outcomes.size() > 1 ? "P: " + std::string(outcome_description(outcome)) : name, "",
+                [&canvas, outcome](double x, double y) {
+                  canvas.draw_marker(outcome_shape(outcome), x, y, 4.5, outcome_colour(outcome),
+                                     kMarkerOutlineWidth);
+                });
+    }
+    const Rgb curve = outcomes.size() == 1 ? outcome_colour(outcomes.front()) : kMixedOutcomes;
+    if (!diagram.chart->grasp_curves.empty()) {
+      key.entry("C for r = t\u2082/t\u2083", "below C: 4 can break",
+                line_sample(canvas, curve, kDataCurveLineWidth, kLegendDashes));
+    } else if (diagram.chart->grasp_curves_omitted) {
+      key.entry("no curves C", "too many pairs' ratios to draw");
+    }
   }
 }
 
