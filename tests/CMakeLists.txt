@@ -38,6 +38,7 @@ iglic_add_test(core_tests
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 iglic_add_test(figure_tests
   SOURCES figure/chart_figure_test.cc
+          figure/object_diagram_mirror_test.cc
           figure/object_diagram_test.cc
   LINKS iglic_figure iglic_figure_guard)
 # The diagram's tests draw the core's objects (core/object_fixtures.h) and their own.
