@@ -339,7 +339,7 @@ class DiagramBuilder {
                                      0.5 * (finger.force->tail.y + finger.force->tip.y)}
                        : finger.contact;
       labels.push_back({prefix + rounded_number(*finger.force_size, kLabelDigits) + " mg", middle,
-                        finger.normal_angle + kHalfPi, LabelKind::force});
+                        force_label_direction(finger), LabelKind::force});
     }
     const Arrow& weight = diagram_.weight;
     labels.push_back({"mg", {weight.tail.x, 0.5 * (weight.tail.y + weight.tip.y)}, 0.0,
@@ -352,6 +352,22 @@ class DiagramBuilder {
     }
     set_window();
     return std::move(diagram_);
+  }
+
+  // Beside its arrow, on the side away from the other fingers: two arrows that face each
+  // other across a gap would otherwise both put their sizes in it, where each reads as the
+  // other's.
+  double force_label_direction(const DiagramFinger& finger) const {
+    double x = 0;
+    double y = 0;
+    for (const DiagramFinger& other : diagram_.fingers) {
+      if (other.index == finger.index) continue;
+      x += finger.contact.x - other.contact.x;
+      y += finger.contact.y - other.contact.y;
+    }
+    const double left = finger.normal_angle + kHalfPi;
+    const bool away = std::cos(left) * x + std::sin(left) * y >= 0;
+    return away ? left : finger.normal_angle - kHalfPi;
   }
 
   // The warning's sentence with its finger named as the diagram names it: the core names

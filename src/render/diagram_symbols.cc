@@ -109,7 +109,8 @@ void draw_diagram_key(Canvas& canvas, LegendPanel& key, const figure::ObjectDiag
         outcomes.push_back(outcome);
       }
     }
-    const std::string name = diagram.multi_finger ? "P of a pair" : "P = (\u03c8\u2082, \u03c8\u2081)";
+    const std::string name =
+        diagram.multi_finger ? "P of a pair" : "P = (\u03c8\u2082, \u03c8\u2081)";
     for (const Outcome outcome : outcomes) {
       // One line each where there are several: "P: contact 4 (right) breaks".
       key.entry(outcomes.size() > 1 ? "P: " + std::string(outcome_description(outcome)) : name, "",

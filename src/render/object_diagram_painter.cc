@@ -296,7 +296,13 @@ class ObjectDiagramPainter {
     const PagePoint tail = on_page(arrow.tail);
     const PagePoint tip = on_page(arrow.tip);
     canvas_.draw_arrow(tail, tip, style, colour);
-    sample(hard_, tail, tip, 0.5 * style.head_width);
+    // Labels keep clear of the head's whole width but may come as close to the shaft as to
+    // a thin line: a force's size belongs right beside its arrow.
+    const double length = std::hypot(tip.x - tail.x, tip.y - tail.y);
+    const double head = length > 0 ? std::min(1.0, style.head_length / length) : 1.0;
+    const PagePoint neck{tip.x - head * (tip.x - tail.x), tip.y - head * (tip.y - tail.y)};
+    sample(hard_, tail, neck, 0.5 * style.line_width + kThinLineReach);
+    sample(hard_, neck, tip, 0.5 * style.head_width);
   }
 
   void draw_forces() {

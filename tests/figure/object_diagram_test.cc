@@ -390,5 +390,28 @@ TEST(ObjectDiagram, FarSummingPointIsLeftOffAndNoted) {
   EXPECT_LT(diagram.window.y_max, 3.0);
 }
 
+// A force's size looks for room first beside its arrow on the side away from the other
+// fingers, so that two arrows facing each other across a gap do not both label it.
+TEST(ObjectDiagram, ForceSizesLookAwayFromTheOtherFingers) {
+  for (const ObjectDiagram& diagram :
+       {diagram_of(test::paper_p1()), diagram_of(test::rectangle())}) {
+    for (const DiagramFinger& finger : diagram.fingers) {
+      const auto is_its_size = [&](const DiagramLabel& l) {
+        return l.kind == LabelKind::force && finger.force &&
+               l.anchor.x == 0.5 * (finger.force->tail.x + finger.force->tip.x) &&
+               l.anchor.y == 0.5 * (finger.force->tail.y + finger.force->tip.y);
+      };
+      const auto size = std::find_if(diagram.labels.begin(), diagram.labels.end(), is_its_size);
+      ASSERT_NE(size, diagram.labels.end()) << diagram.title;
+      const DiagramFinger& other = diagram.fingers[1 - finger.index];
+      const double away = std::cos(size->direction) * (finger.contact.x - other.contact.x) +
+                          std::sin(size->direction) * (finger.contact.y - other.contact.y);
+      EXPECT_GT(away, 0) << diagram.title << ": finger " << finger.index;
+      EXPECT_LT(angle_between(angle_between(size->direction, finger.normal_angle), kHalfPi),
+                16 * kEpsilon);  // beside the arrow, not along it
+    }
+  }
+}
+
 }  // namespace
 }  // namespace iglic::figure

@@ -234,9 +234,10 @@ TEST(RenderObjectDiagram, PortraitPagePutsThePanelUnderTheCaption) {
     return box.y0 > layout.frame.y1 && box.x1 < 400 * 0.6 && box.y1 - box.y0 > 150;
   });
   ASSERT_NE(chart, layout.labels.end());
-  const bool key_beside = std::any_of(layout.labels.begin(), layout.labels.end(), [&](const Box& b) {
+  const auto beside_the_chart = [&](const Box& b) {
     return b.x0 > chart->x1 && b.y0 < chart->y1 && b.y1 > chart->y0;
-  });
+  };
+  const bool key_beside = std::any_of(layout.labels.begin(), layout.labels.end(), beside_the_chart);
   EXPECT_TRUE(key_beside);
   for (std::size_t i = 0; i < layout.labels.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) EXPECT_FALSE(overlaps(layout.labels[i], layout.labels[j]));
@@ -250,9 +251,11 @@ TEST(RenderObjectDiagram, CaptionLiesOnThePageUnderTheDrawing) {
       const PageLayout layout = render_object_diagram_image(diagram, page).layout;
       const Box whole{0, 0, page.width, page.height};
       // The caption is the first text drawn under the drawing at the page's left margin.
-      const auto caption = std::find_if(layout.labels.begin(), layout.labels.end(), [&](const Box& b) {
+      const auto under_the_drawing = [&](const Box& b) {
         return b.y0 >= layout.frame.y1 && b.x0 < 20;
-      });
+      };
+      const auto caption =
+          std::find_if(layout.labels.begin(), layout.labels.end(), under_the_drawing);
       ASSERT_NE(caption, layout.labels.end()) << diagram.title << " at " << page.width;
       EXPECT_TRUE(contains(whole, *caption)) << diagram.title << " at " << page.width;
     }
