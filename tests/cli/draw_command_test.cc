@@ -210,6 +210,18 @@ TEST(Draw, VertexMarginAsAnalyzeTakesIt) {
   EXPECT_EQ(wide.standard_output, "");
 }
 
+// Without -o the diagram goes to the input's name with the format's extension, in the
+// working directory.
+TEST(Draw, DefaultOutputIsNamedAfterTheInput) {
+  const std::string directory = objects_in("DrawDefaultOutput");
+  const ProcessResult png = run_iglic({"draw", directory + "/p1.json"}, "", directory);
+  EXPECT_EQ(png.exit_status, 0) << png.standard_error;
+  EXPECT_TRUE(is_png(read_file(directory + "/p1.png")));
+  const ProcessResult pdf = run_iglic({"draw", "block.json", "--format", "pdf"}, "", directory);
+  EXPECT_EQ(pdf.exit_status, 0) << pdf.standard_error;
+  EXPECT_EQ(read_file(directory + "/block.pdf").substr(0, 5), "%PDF-");
+}
+
 // --width and --height set the page: a PNG of 400 by 900 pixels.
 TEST(Draw, PageSizeFromWidthAndHeight) {
   const std::string directory = objects_in("DrawPageSize");
