@@ -122,7 +122,10 @@ TEST(AnalyzeSamples, WarningsNameTheFinger) {
   const ProcessResult narrow = run_iglic(
       {"analyze", "samples/objects.json", "--format", "jsonl", "--vertex-margin", "0.01"});
   EXPECT_TRUE(record_named(records_of(narrow), "block-near-vertex")["warnings"].empty());
-  EXPECT_EQ(run_iglic({"analyze", "samples/objects.json", "--vertex-margin", "0.7"}).exit_status, 1);
+  const ProcessResult wide = run_iglic({"analyze", "samples/objects.json", "--vertex-margin", "0.7"});
+  EXPECT_EQ(wide.exit_status, 1);
+  EXPECT_EQ(wide.standard_error,
+            "iglic: --vertex-margin: 0.7 must lie in [0, 0.5), a fraction of the edge's length\n");
 }
 
 // The fields, in the documented order, in JSON and as CSV columns (points as _x and _y).
@@ -234,12 +237,15 @@ TEST(AnalyzeLargeObject, HundredThousandVertices) {
     append_number(text, 10 * std::sin(angle));
     text += ']';
   }
-  text += R"(], "fingers": [{"edge": 2, "at": 0.5}, {"edge": 50000, "at": 0.5}]})";
+  // After the turn onto edge 0, edge 20000 is on the right above the middle, 75000 on the left.
+  text += R"(], "fingers": [{"edge": 20000, "at": 0.5}, {"edge": 75000, "at": 0.5}]})";
   const ProcessResult result = run_iglic({"analyze", "-", "--input-format", "json"}, text);
   EXPECT_EQ(result.exit_status, 0) << result.standard_error;
   const json analysis = json::parse(result.standard_output)["analyses"][0];
   EXPECT_EQ(analysis["name"], "many");
-  EXPECT_TRUE(analysis["outcome"].is_string()) << analysis;
+  EXPECT_EQ(analysis["finger1"], 0);
+  EXPECT_EQ(analysis["finger2"], 1);
+  EXPECT_EQ(analysis["outcome"], "break4") << analysis;
 }
 
 // plot takes a file of objects, recognised by its keys: each two-finger grasp on the chart
