@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "exit_status.h"
+#include "iglic/core/number_format.h"
 #include "iglic/core/object_analysis.h"
 #include "iglic/figure/object_diagram.h"
 #include "iglic/io/object_reader.h"
@@ -97,7 +98,7 @@ std::string stem_of(const std::string& path) {
 
 int run_draw(const DrawOptions& options) {
   if (!(options.vertex_margin >= 0 && options.vertex_margin < 0.5)) {
-    print_error("--vertex-margin: " + std::to_string(options.vertex_margin) +
+    print_error("--vertex-margin: " + rounded_number(options.vertex_margin, 7) +
                 " must lie in [0, 0.5), a fraction of the edge's length");
     return kUsageError;
   }

@@ -206,7 +206,8 @@ TEST(Draw, VertexMarginAsAnalyzeTakesIt) {
   const ProcessResult wide =
       run_iglic({"draw", directory + "/p1.json", "--vertex-margin", "0.5", "-o", "-"});
   EXPECT_EQ(wide.exit_status, 1);
-  EXPECT_TRUE(contains(wide.standard_error, "--vertex-margin: ")) << wide.standard_error;
+  EXPECT_TRUE(contains(wide.standard_error, "--vertex-margin: 0.5 must lie in [0, 0.5)"))
+      << wide.standard_error;
   EXPECT_EQ(wide.standard_output, "");
 }
 
