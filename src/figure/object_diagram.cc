@@ -219,7 +219,9 @@ class DiagramBuilder {
             "contact 4 breaks with the forces shown: rolls counter-clockwise about contact 3";
         break;
       case DrawnWitness::none:
-        motion.caption = "neither support contact can break, whatever the finger forces";
+        // As a two-finger grasp that jams: no squeeze lifts either contact.
+        motion.outcome = Outcome::jam;
+        motion.caption = "jams: neither support contact can break, whatever the finger forces";
         break;
     }
     if (motion.outcome) add_motion_of(*motion.outcome);

@@ -390,6 +390,32 @@ TEST(ObjectDiagram, FarSummingPointIsLeftOffAndNoted) {
   EXPECT_LT(diagram.window.y_max, 3.0);
 }
 
+// Three fingers that only press the object onto the support (level from both sides and
+// straight down from the top) jam it as two fingers do: no finger forces break a support
+// contact, the caption says so in a jam's words, both contacts stay and nothing moves.
+TEST(ObjectDiagram, ThreeFingersThatCannotBreakAContactJam) {
+  const ObjectDescription pressed{"pressed",
+                                  {{{0, 0}, {4, 0}, {4, 2}, {0, 2}}},
+                                  std::nullopt,
+                                  std::nullopt,
+                                  {{EdgePosition{1, 0.5}, "right", std::nullopt},
+                                   {EdgePosition{3, 0.5}, "left", std::nullopt},
+                                   {EdgePosition{2, 0.5}, "top", std::nullopt}}};
+  const ObjectDiagram diagram = diagram_of(pressed);
+  ASSERT_TRUE(diagram.multi_finger);
+  EXPECT_FALSE(diagram.multi_finger->can_break3);
+  EXPECT_FALSE(diagram.multi_finger->can_break4);
+  EXPECT_EQ(diagram.multi_finger->drawn, DrawnWitness::none);
+  EXPECT_EQ(diagram.motion.outcome, Outcome::jam);
+  EXPECT_EQ(diagram.motion.caption,
+            "jams: neither support contact can break, whatever the finger forces");
+  EXPECT_TRUE(diagram.motion.rotations.empty());
+  EXPECT_FALSE(diagram.motion.translation);
+  for (const SupportContact& contact : diagram.contacts) {
+    EXPECT_EQ(contact.fate, ContactFate::stays);
+  }
+}
+
 // A force's size looks for room first beside its arrow on the side away from the other
 // fingers, so that two arrows facing each other across a gap do not both label it.
 TEST(ObjectDiagram, ForceSizesLookAwayFromTheOtherFingers) {

@@ -128,8 +128,8 @@ struct RotationArrow {
 
 /// The motion that squeezing starts, and the words for it.
 struct PredictedMotion {
-  /// The outcome whose colour and shape the motion is drawn in; empty for three or more
-  /// fingers whose forces cannot break a support contact.
+  /// The outcome whose colour and shape the motion is drawn in; for three or more fingers
+  /// the drawn witness's (jam where no forces can break a support contact).
   std::optional<Outcome> outcome{};
   /// "contact 4 breaks: rolls counter-clockwise about contact 3".
   std::string caption{};
