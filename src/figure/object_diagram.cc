@@ -341,11 +341,11 @@ class DiagramBuilder {
                                      0.5 * (finger.force->tail.y + finger.force->tip.y)}
                        : finger.contact;
       labels.push_back({prefix + rounded_number(*finger.force_size, kLabelDigits) + " mg", middle,
-                        force_label_direction(finger), LabelKind::force});
+                        force_label_direction(finger), LabelKind::force, "", finger.force});
     }
     const Arrow& weight = diagram_.weight;
     labels.push_back({"mg", {weight.tail.x, 0.5 * (weight.tail.y + weight.tip.y)}, 0.0,
-                      LabelKind::force});
+                      LabelKind::force, "", weight});
 
     for (std::string& note : motion_notes_) diagram_.notes.push_back(std::move(note));
     for (std::string& note : layout_notes_) diagram_.notes.push_back(std::move(note));

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "canvas.h"
@@ -187,6 +188,15 @@ class ObjectDiagramPainter {
 
   PagePoint on_page(PlanarPoint p) const { return {layout_.x_of(p.x), layout_.y_of(p.y)}; }
 
+  static double distance_to_segment(PagePoint p, PagePoint a, PagePoint b) {
+    const double dx = b.x - a.x;
+    const double dy = b.y - a.y;
+    const double length2 = dx * dx + dy * dy;
+    const double t =
+        length2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / length2, 0.0, 1.0) : 0.0;
+    return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+  }
+
   // Boxes along the segment from a to b, for labels to keep clear of.
   static void sample(std::vector<Box>& boxes, PagePoint a, PagePoint b, double half) {
     const double length = std::hypot(b.x - a.x, b.y - a.y);
@@ -352,6 +362,20 @@ class ObjectDiagramPainter {
       return std::any_of(drawn.begin(), drawn.end(),
                          [&](const Box& other) { return overlaps(box, other); });
     };
+    // A force's size goes only where its own arrow is the nearest force arrow.
+    std::vector<std::pair<PagePoint, PagePoint>> forces;
+    for (const figure::DiagramLabel& label : diagram_.labels) {
+      if (label.arrow) forces.emplace_back(on_page(label.arrow->tail), on_page(label.arrow->tip));
+    }
+    const auto nearest_is_own = [&](const Box& box, const figure::DiagramLabel& label) {
+      if (!label.arrow) return true;
+      const PagePoint centre{0.5 * (box.x0 + box.x1), 0.5 * (box.y0 + box.y1)};
+      const double own = distance_to_segment(centre, on_page(label.arrow->tail),
+                                             on_page(label.arrow->tip));
+      return std::all_of(forces.begin(), forces.end(), [&](const auto& other) {
+        return distance_to_segment(centre, other.first, other.second) >= own;
+      });
+    };
     for (const figure::DiagramLabel& label : diagram_.labels) {
       const bool name = label.kind == figure::LabelKind::name;
       canvas_.use_font(name ? kDiagramNameFont : kDiagramForceFont);
@@ -370,7 +394,8 @@ class ObjectDiagramPainter {
             return (pass.over_arrows || !hides(candidate.box, hard_)) &&
                    (pass.over_outline || !hides(candidate.box, firm_)) &&
                    (pass.over_lines || !hides(candidate.box, soft_)) &&
-                   !hides(grown(candidate.box, kLabelSpacing), named_);
+                   !hides(grown(candidate.box, kLabelSpacing), named_) &&
+                   nearest_is_own(candidate.box, label);
           });
           if (placed) break;
         }

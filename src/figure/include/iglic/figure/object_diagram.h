@@ -81,6 +81,9 @@ struct DiagramLabel {
   /// A shorter text to place where `text` finds no room: a finger's role or index without
   /// its name ("finger 1" for "finger 1 (thumb)"); empty where there is none.
   std::string short_text{};
+  /// For a force's size: the arrow it sizes. A place nearer another force's arrow would
+  /// name the wrong force.
+  std::optional<Arrow> arrow{};
 };
 
 /// How a support contact fares when squeezing starts.
