@@ -44,10 +44,9 @@ constexpr double kArcReach = 4.0;
 constexpr double kNameGap = 7;
 constexpr double kForceGap = 4;
 
-// Where a label may go, tried in order: within how many rings of places around its point,
-// and over which of the drawing's lines. Staying near its point matters more than keeping
-// off a line: a name far away names the wrong thing. Only a name may go farther than three
-// rings out; a force's size that far from its arrow would seem another's, and is left off.
+// Where a force's size may go, tried in order: within how many rings of places around its
+// arrow's middle, and over which of the drawing's lines. A size more than three rings from
+// its arrow would seem another's, and is left off.
 struct PlacementPass {
   std::size_t rings{};
   bool over_lines{};    // lines of action and the vertical through contact 4
@@ -55,12 +54,39 @@ struct PlacementPass {
   bool over_arrows{};   // forces and the motion
 };
 constexpr std::size_t kNearRings = 3;
-constexpr std::array<PlacementPass, 6> kPlacementPasses{{{2, false, false, false},
+constexpr std::array<PlacementPass, 4> kPlacementPasses{{{2, false, false, false},
                                                          {kNearRings, true, false, false},
                                                          {kNearRings, true, true, false},
-                                                         {2, true, true, true},
-                                                         {kLabelRings, true, true, false},
-                                                         {kLabelRings, true, true, true}}};
+                                                         {2, true, true, true}}};
+
+// Where a name may go, tried in order. A name never covers an arrow, and covers the
+// outline only where nothing else is left; it stays outside the object where it can. A
+// long name is tried only close to its point, where it cannot seem another's; farther out
+// only its short form ("finger 1" for "finger 1 (thumb)") is tried, and a leader line
+// joins it to its point.
+struct NamePass {
+  std::size_t rings{};
+  bool shortened{};     // the short form, where the name has one
+  bool over_lines{};    // lines of action and the vertical through contact 4
+  bool inside{};        // over the object's fill
+  bool over_outline{};  // the object's outline and the support
+  bool leader{};        // farther than kLeaderDistance from its point, with a leader line
+};
+constexpr std::array<NamePass, 7> kNamePasses{{{2, false, false, false, false, false},
+                                               {2, false, true, false, false, false},
+                                               {kNearRings, true, true, false, false, false},
+                                               {kNearRings, true, true, true, false, false},
+                                               {kLabelRings, true, true, false, false, true},
+                                               {kLabelRings, true, true, true, false, true},
+                                               {kLabelRings, true, true, true, true, true}}};
+// A name whose box lies farther than this from its point gets a leader line to it.
+constexpr double kLeaderDistance = kNameGap + 8;
+
+// How far the box is from the point, zero where it holds it.
+double distance_to_box(PagePoint p, const Box& box) {
+  return std::hypot(p.x - std::clamp(p.x, box.x0, box.x1), p.y - std::clamp(p.y, box.y0, box.y1));
+}
+constexpr double kLeaderWidth = 0.7;
 
 struct TextLine {
   std::string text{};
@@ -74,8 +100,8 @@ struct TextLine {
 class ObjectDiagramPainter {
  public:
   ObjectDiagramPainter(Canvas& canvas, const figure::ObjectDiagram& diagram,
-                       const PageOptions& page)
-      : canvas_(canvas), cairo_(canvas.cairo()), diagram_(diagram), page_(page) {
+                       const PageOptions& page, std::vector<PlacedDiagramLabel>* placed)
+      : canvas_(canvas), cairo_(canvas.cairo()), diagram_(diagram), page_(page), placed_(placed) {
     lay_out_page();
   }
 
@@ -274,6 +300,7 @@ class ObjectDiagramPainter {
     for (std::size_t i = 0; i < outline.size(); ++i) {
       sample(firm_, outline[i], outline[(i + 1) % outline.size()], kOutlineReach);
     }
+    outline_ = std::move(outline);
   }
 
   Rgb motion_colour() const { return diagram_motion_colour(diagram_); }
@@ -353,9 +380,28 @@ class ObjectDiagramPainter {
   }
 
   // ---- labels -----------------------------------------------------------------------
-  // Each name takes the first place around its point that the first pass of
-  // kPlacementPasses that has one allows. A name with no free place at all is left off
-  // rather than drawn over another.
+  // Whether any of the box's corners, edge middles or centre lies inside the object.
+  bool covers_object(const Box& box) const {
+    const auto inside = [&](double x, double y) {
+      bool in = false;
+      for (std::size_t i = 0, j = outline_.size() - 1; i < outline_.size(); j = i++) {
+        const PagePoint& p = outline_[i];
+        const PagePoint& q = outline_[j];
+        if ((p.y > y) != (q.y > y) && x < p.x + (y - p.y) * (q.x - p.x) / (q.y - p.y)) in = !in;
+      }
+      return in;
+    };
+    for (const double fx : {0.0, 0.5, 1.0}) {
+      for (const double fy : {0.0, 0.5, 1.0}) {
+        if (inside(box.x0 + fx * (box.x1 - box.x0), box.y0 + fy * (box.y1 - box.y0))) return true;
+      }
+    }
+    return false;
+  }
+
+  // Each force's size takes the first place around its arrow that the first pass of
+  // kPlacementPasses that has one allows, each name the first that kNamePasses allows. A
+  // label with no free place at all is left off rather than drawn over another.
   void place_labels() {
     LabelPlacement placement(area_, markers_);
     const auto hides = [](const Box& box, const std::vector<Box>& drawn) {
@@ -376,19 +422,38 @@ class ObjectDiagramPainter {
         return distance_to_segment(centre, other.first, other.second) >= own;
       });
     };
-    for (const figure::DiagramLabel& label : diagram_.labels) {
+    std::vector<std::size_t> owners;  // the diagram's label each placed label shows
+    for (std::size_t index = 0; index < diagram_.labels.size(); ++index) {
+      const figure::DiagramLabel& label = diagram_.labels[index];
       const bool name = label.kind == figure::LabelKind::name;
       canvas_.use_font(name ? kDiagramNameFont : kDiagramForceFont);
       const PagePoint at = on_page(label.anchor);
-      // A finger's name that finds no room at all is shortened to its role, so that every
-      // finger stays named.
       bool placed = false;
-      for (const std::string* text : {&label.text, &label.short_text}) {
-        if (placed || text->empty()) continue;
-        const std::vector<Label> places = canvas_.labels_around(
-            *text, at.x, at.y, label.direction, name ? kNameGap : kForceGap, kText);
+      if (name) {
+        std::vector<Label> places[2];
+        for (const NamePass& pass : kNamePasses) {
+          const bool shortened = pass.shortened && !label.short_text.empty();
+          std::vector<Label>& ring = places[shortened ? 1 : 0];
+          if (ring.empty()) {
+            ring = canvas_.labels_around(shortened ? label.short_text : label.text, at.x, at.y,
+                                         label.direction, kNameGap, kText);
+          }
+          placed = placement.place_first_free(
+              std::span<const Label>(ring.data(), pass.rings * kLabelsPerRing),
+              [&](const Label& candidate) {
+                return (pass.leader || distance_to_box(at, candidate.box) <= kLeaderDistance) &&
+                       !hides(candidate.box, hard_) &&
+                       (pass.over_outline || !hides(candidate.box, firm_)) &&
+                       (pass.over_lines || !hides(candidate.box, soft_)) &&
+                       (pass.inside || !covers_object(candidate.box)) &&
+                       !hides(grown(candidate.box, kLabelSpacing), named_);
+              });
+          if (placed) break;
+        }
+      } else {
+        const std::vector<Label> places = canvas_.labels_around(label.text, at.x, at.y,
+                                                                label.direction, kForceGap, kText);
         for (const PlacementPass& pass : kPlacementPasses) {
-          if (!name && pass.rings > kNearRings) break;
           const std::span<const Label> ring(places.data(), pass.rings * kLabelsPerRing);
           placed = placement.place_first_free(ring, [&](const Label& candidate) {
             return (pass.over_arrows || !hides(candidate.box, hard_)) &&
@@ -400,12 +465,37 @@ class ObjectDiagramPainter {
           if (placed) break;
         }
       }
+      if (placed) owners.push_back(index);
       named_.clear();
       for (const Label& kept : placement.labels()) named_.push_back(kept.box);
     }
+    // A name placed away from its point is joined to it by a thin line, from the rim of
+    // the point's marker to the nearest point of the name's box.
+    std::vector<std::pair<PagePoint, PagePoint>> leaders(owners.size());
+    for (std::size_t i = 0; i < owners.size(); ++i) {
+      const figure::DiagramLabel& label = diagram_.labels[owners[i]];
+      if (label.kind != figure::LabelKind::name) continue;
+      const Box& box = placement.labels()[i].box;
+      const PagePoint at = on_page(label.anchor);
+      const PagePoint near{std::clamp(at.x, box.x0, box.x1), std::clamp(at.y, box.y0, box.y1)};
+      const double distance = std::hypot(near.x - at.x, near.y - at.y);
+      if (distance <= kLeaderDistance) continue;
+      const double rim = kSupportContactRadius / distance;
+      leaders[i] = {{at.x + rim * (near.x - at.x), at.y + rim * (near.y - at.y)}, near};
+      canvas_.set_colour(kQuietText);
+      cairo_set_line_width(cairo_, kLeaderWidth);
+      cairo_move_to(cairo_, leaders[i].first.x, leaders[i].first.y);
+      cairo_line_to(cairo_, near.x, near.y);
+      cairo_stroke(cairo_);
+    }
     canvas_.paint_backdrops(placement.labels());
     canvas_.show_labels(placement.labels());
-    for (const Label& label : placement.labels()) layout_.labels.push_back(label.box);
+    for (std::size_t i = 0; i < owners.size(); ++i) {
+      const Label& label = placement.labels()[i];
+      layout_.labels.push_back(label.box);
+      if (placed_) placed_->push_back({owners[i], label.text, label.box, leaders[i].first,
+                                       leaders[i].second});
+    }
   }
 
   // ---- the caption and the panel ----------------------------------------------------
@@ -473,12 +563,14 @@ class ObjectDiagramPainter {
   std::vector<Box> firm_;
   std::vector<Box> hard_;
   std::vector<Box> named_;  // the labels placed so far
+  std::vector<PagePoint> outline_;  // the object's, on the page
+  std::vector<PlacedDiagramLabel>* placed_;
 };
 
 }  // namespace
 
 PageLayout paint_object_diagram(Canvas& canvas, const figure::ObjectDiagram& diagram,
-                                const PageOptions& page) {
+                                const PageOptions& page, std::vector<PlacedDiagramLabel>* placed) {
   const double enlarge = std::max(1.0, std::min(page.width / kNominalDiagramWidth,
                                                 page.height / kNominalDiagramHeight));
   PageOptions drawn = page;
@@ -486,13 +578,21 @@ PageLayout paint_object_diagram(Canvas& canvas, const figure::ObjectDiagram& dia
   drawn.height /= enlarge;
   cairo_save(canvas.cairo());
   cairo_scale(canvas.cairo(), enlarge, enlarge);
-  PageLayout layout = ObjectDiagramPainter(canvas, diagram, drawn).draw();
+  const std::size_t first = placed ? placed->size() : 0;
+  PageLayout layout = ObjectDiagramPainter(canvas, diagram, drawn, placed).draw();
   cairo_restore(canvas.cairo());
   const auto enlarged = [&](const Box& box) {
     return Box{box.x0 * enlarge, box.y0 * enlarge, box.x1 * enlarge, box.y1 * enlarge};
   };
   layout.frame = enlarged(layout.frame);
   for (Box& box : layout.labels) box = enlarged(box);
+  if (placed) {
+    for (std::size_t i = first; i < placed->size(); ++i) {
+      PlacedDiagramLabel& label = (*placed)[i];
+      label.box = enlarged(label.box);
+      for (PagePoint* p : {&label.leader_from, &label.leader_to}) *p = {p->x * enlarge, p->y * enlarge};
+    }
+  }
   return layout;
 }
 

@@ -7,17 +7,35 @@
 // the small chart with P and C and a key. Colour is never the only difference: lines differ
 // by dashes, contacts by fill, outcomes by shape.
 
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "canvas.h"
 #include "iglic/figure/object_diagram.h"
 #include "iglic/render/surface.h"
 
 namespace iglic::render {
 
+/// A label of the diagram as placed on the page.
+struct PlacedDiagramLabel {
+  std::size_t label{};  ///< Its index in ObjectDiagram::labels.
+  std::string text{};   ///< As shown: the label's text, or its short form.
+  Box box{};
+  /// The leader line from its point to its box, where it has one; both ends (0, 0) where
+  /// it has none.
+  PagePoint leader_from{};
+  PagePoint leader_to{};
+};
+
 /// Draws `diagram` on `canvas` across a page of `page.width` by `page.height`. The layout's
 /// frame is where the object is drawn, its window the part of the object's plane the frame
 /// shows (diagram.window widened to the frame's shape, so that x and y have one scale),
 /// its labels the boxes of the text placed on and around the object, the caption and
-/// notes, the title, the chart panel and the key, none overlapping another.
+/// notes, the title, the chart panel and the key, none overlapping another. The labels of
+/// the diagram placed on and around the object go to `placed`, where given, in page units.
 PageLayout paint_object_diagram(Canvas& canvas, const figure::ObjectDiagram& diagram,
-                                const PageOptions& page);
+                                const PageOptions& page,
+                                std::vector<PlacedDiagramLabel>* placed = nullptr);
 
 }  // namespace iglic::render

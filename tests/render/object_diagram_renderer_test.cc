@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "canvas.h"
+#include "object_diagram_painter.h"
 #include "figure/diagram_fixtures.h"
 #include "iglic/core/angles.h"
 #include "render/image_probes.h"
@@ -190,6 +191,101 @@ TEST(RenderObjectDiagram, LongFingerNamesShortenRatherThanVanish) {
         return std::hypot(dx, dy) < 40;
       });
       EXPECT_TRUE(named) << "finger " << finger.index << " at " << page.width;
+    }
+  }
+}
+
+// An octagon held by eight fingers, seven of them with names too long for a place beside
+// their contacts.
+ObjectDescription eight_long_names() {
+  ObjectDescription object{"eight-long-names",
+                           {{{1, 0}, {3, 0}, {4, 1}, {4, 2}, {3, 3}, {1, 3}, {0, 2}, {0, 1}}},
+                           std::nullopt,
+                           std::nullopt,
+                           {}};
+  for (std::size_t edge = 1; edge <= 7; ++edge) {
+    object.fingers.push_back(
+        {EdgePosition{edge, 0.5}, "finger number " + std::to_string(edge) + " with a long name",
+         std::nullopt});
+  }
+  object.fingers.push_back({EdgePosition{3, 0.2}, "extra", std::nullopt});
+  return object;
+}
+
+// The diagram's labels as the painter placed them.
+std::vector<PlacedDiagramLabel> placed_labels(const figure::ObjectDiagram& diagram,
+                                              const PageOptions& page, PageLayout& layout) {
+  std::vector<PlacedDiagramLabel> placed;
+  layout = render_page_image(page, [&](Canvas& canvas) {
+             return paint_object_diagram(canvas, diagram, page, &placed);
+           }).layout;
+  return placed;
+}
+
+// Boxes of half-width `half` along the page segment from a to b, every 2 units.
+void sample_segment(std::vector<Box>& boxes, double ax, double ay, double bx, double by,
+                    double half) {
+  const int steps = std::max(1, static_cast<int>(std::hypot(bx - ax, by - ay) / 2));
+  for (int i = 0; i <= steps; ++i) {
+    const double t = static_cast<double>(i) / steps;
+    const double x = ax + t * (bx - ax);
+    const double y = ay + t * (by - ay);
+    boxes.push_back({x - half, y - half, x + half, y + half});
+  }
+}
+
+// Each finger's name sits next to its contact, or is joined to it by a leader line from
+// the contact's marker to the name's box, and covers neither the object's outline nor an
+// arrow: long names shorten to "finger i" rather than run across the drawing.
+TEST(RenderObjectDiagram, FingerNamesSitByTheirContactsOffTheOutlineAndArrows) {
+  ObjectDescription two = test::paper_p1();
+  two.fingers[0].name = "the extremely long thumb finger name here";
+  two.fingers[1].name = "index finger with a long name too";
+  for (const ObjectDescription& object : {eight_long_names(), two}) {
+    const figure::ObjectDiagram diagram = diagram_of(object);
+    for (const PageOptions& page : {page_of(800, 600), page_of(300, 900), page_of(400, 300)}) {
+      PageLayout layout;
+      const std::vector<PlacedDiagramLabel> placed = placed_labels(diagram, page, layout);
+      const auto x_of = [&](PlanarPoint p) { return layout.x_of(p.x); };
+      const auto y_of = [&](PlanarPoint p) { return layout.y_of(p.y); };
+      std::vector<Box> outline;
+      const auto& v = diagram.polygon.vertices;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const PlanarPoint a = v[i];
+        const PlanarPoint b = v[(i + 1) % v.size()];
+        sample_segment(outline, x_of(a), y_of(a), x_of(b), y_of(b), 0.5);
+      }
+      std::vector<Box> arrows;
+      std::vector<figure::Arrow> drawn{diagram.weight};
+      for (const figure::DiagramFinger& finger : diagram.fingers) {
+        if (finger.force) drawn.push_back(*finger.force);
+      }
+      if (diagram.motion.translation) drawn.push_back(*diagram.motion.translation);
+      for (const figure::Arrow& arrow : drawn) {
+        sample_segment(arrows, x_of(arrow.tail), y_of(arrow.tail), x_of(arrow.tip),
+                       y_of(arrow.tip), 0.5);
+      }
+      for (const figure::DiagramFinger& finger : diagram.fingers) {
+        const std::string where = object.name + " finger " + std::to_string(finger.index) +
+                                  " at " + std::to_string(page.width);
+        const auto name = std::find_if(placed.begin(), placed.end(), [&](const auto& label) {
+          return label.label == finger.index;
+        });
+        ASSERT_NE(name, placed.end()) << where;
+        const Box& box = name->box;
+        for (const Box& line : outline) EXPECT_FALSE(overlaps(box, line)) << where << " outline";
+        for (const Box& line : arrows) EXPECT_FALSE(overlaps(box, line)) << where << " arrow";
+        const double x = x_of(finger.contact);
+        const double y = y_of(finger.contact);
+        const double gap = std::hypot(x - std::clamp(x, box.x0, box.x1),
+                                      y - std::clamp(y, box.y0, box.y1));
+        if (gap <= 16) continue;
+        // A leader from the marker's rim to the box.
+        EXPECT_LT(std::hypot(name->leader_from.x - x, name->leader_from.y - y), 6) << where;
+        EXPECT_NEAR(std::clamp(name->leader_to.x, box.x0, box.x1), name->leader_to.x, 1e-9);
+        EXPECT_NEAR(std::clamp(name->leader_to.y, box.y0, box.y1), name->leader_to.y, 1e-9);
+        EXPECT_GT(std::hypot(name->leader_to.x - x, name->leader_to.y - y), 10) << where;
+      }
     }
   }
 }
