@@ -268,33 +268,59 @@ class DiagramBuilder {
   // ---- forces -----------------------------------------------------------------------
   // Finger forces where known (zero where the witness has none) and the weight, on one
   // scale: the largest as long as kLongestForceArrow, shorter where the weight would then
-  // reach the support; a weight too short to see on that scale gets a length of its own,
-  // and a note says so.
+  // reach the support. Where the fingers' forces are so much smaller than the weight that
+  // the largest would be too short to see, the scale follows the fingers instead. A weight
+  // too short (or too long) to draw on that scale gets a length of its own, and a finger
+  // force still too short to see is drawn kShortestForceArrow long; a note says which.
   void set_forces(const std::vector<std::optional<double>>& forces) {
     double largest_finger = 0;
     for (const auto& force : forces) largest_finger = std::max(largest_finger, force.value_or(0));
     const double room = kWeightRoom * (object_.centre_of_gravity.y - object_.support_height);
-    double scale = std::min(kLongestForceArrow * size_ / std::max(largest_finger, 1.0), room);
+    const double fingers_scale = kLongestForceArrow * size_ / std::max(largest_finger, 1.0);
+    double scale = std::min(fingers_scale, room);
+    if (largest_finger > 0 && largest_finger * scale < kShortestForceArrow * size_) {
+      scale = kLongestForceArrow * size_ / largest_finger;
+    }
+    diagram_.weight_to_scale = scale >= kShortestWeightArrow * size_ && scale <= room;
     double weight = scale;
-    diagram_.weight_to_scale = scale >= kShortestWeightArrow * size_;
     if (!diagram_.weight_to_scale) {
-      scale = kLongestForceArrow * size_ / std::max(largest_finger, 1.0);
-      weight = std::min(kWeightArrow * size_, room);
+      if (scale < kShortestWeightArrow * size_) scale = fingers_scale;
+      weight = unscaled_weight();
       layout_notes_.push_back("The weight mg is not drawn to the forces' scale.");
     }
     set_weight(weight);
+    bool lengthened = false;
     for (std::size_t i = 0; i < forces.size(); ++i) {
       DiagramFinger& finger = diagram_.fingers[i];
       finger.force_size = forces[i];
       if (!forces[i] || *forces[i] == 0.0) continue;
-      finger.force = Arrow{finger.contact, along(finger.contact, finger.normal_angle,
-                                                 *forces[i] * scale)};
+      double length = *forces[i] * scale;
+      if (length < kShortestForceArrow * size_) {
+        length = kShortestForceArrow * size_;
+        lengthened = true;
+      }
+      finger.force = Arrow{finger.contact, along(finger.contact, finger.normal_angle, length)};
+    }
+    diagram_.finger_forces_to_scale = !lengthened;
+    if (lengthened) {
+      layout_notes_.push_back(
+          "Finger forces too small to see are drawn longer than to scale; their sizes are "
+          "beside them.");
     }
   }
 
+  // The weight's length where it is not drawn to a scale: kWeightArrow, less where G is too
+  // close to the support for that; but where even kShortestWeightArrow has no room above
+  // the support (a flat object), kWeightArrow all the same, reaching below the support, past
+  // which the window extends.
+  double unscaled_weight() const {
+    const double room = kWeightRoom * (object_.centre_of_gravity.y - object_.support_height);
+    return room < kShortestWeightArrow * size_ ? kWeightArrow * size_
+                                               : std::min(kWeightArrow * size_, room);
+  }
+
   void set_unknown_forces() {
-    set_weight(std::min(kWeightArrow * size_,
-                        kWeightRoom * (object_.centre_of_gravity.y - object_.support_height)));
+    set_weight(unscaled_weight());
     for (DiagramFinger& finger : diagram_.fingers) {
       finger.force = Arrow{finger.contact,
                            along(finger.contact, finger.normal_angle, kUnitForceArrow * size_)};
@@ -319,7 +345,40 @@ class DiagramBuilder {
     diagram_.chart = std::move(chart).finish(chart_options);
   }
 
+  // A finger's arrow runs from its contact into the object; where that would cover G, the
+  // weight or another finger's arrow, or run out of the object (a thin object, a
+  // concavity), it is drawn outside instead, pointing the same way with its head at the
+  // contact, unless it would then reach below the support or into the object.
+  void keep_arrows_clear() {
+    const double near = kArrowClearance * size_;
+    const PlanarPoint g = object_.centre_of_gravity;
+    const double low = object_.support_height - kBoundaryTolerance * size_;
+    for (DiagramFinger& finger : diagram_.fingers) {
+      if (!finger.force) continue;
+      const Arrow& inward = *finger.force;
+      bool covers = distance_to_segment(g, inward.tail, inward.tip) < near ||
+                    distance_between(inward, diagram_.weight) < near ||
+                    !inside_polygon(object_.polygon, inward.tip);
+      for (const DiagramFinger& other : diagram_.fingers) {
+        if (other.index == finger.index || !other.force) continue;
+        covers = covers || distance_between(inward, *other.force) < near;
+      }
+      if (!covers) continue;
+      const Arrow outside{{2 * inward.tail.x - inward.tip.x, 2 * inward.tail.y - inward.tip.y},
+                          inward.tail};
+      const PlanarPoint middle{0.5 * (outside.tail.x + outside.tip.x),
+                               0.5 * (outside.tail.y + outside.tip.y)};
+      if (outside.tail.y < low || inside_polygon(object_.polygon, outside.tail) ||
+          inside_polygon(object_.polygon, middle)) {
+        continue;
+      }
+      finger.force = outside;
+      finger.pushes_from_outside = true;
+    }
+  }
+
   ObjectDiagram finish() && {
+    keep_arrows_clear();
     std::vector<DiagramLabel>& labels = diagram_.labels;
     for (const DiagramFinger& finger : diagram_.fingers) {
       // "finger 1 (thumb)" may shorten to "finger 1", which the notes and the chart use.

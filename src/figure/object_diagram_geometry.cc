@@ -73,6 +73,44 @@ void BoundsOf::add(const RotationArrow& rotation) {
   }
 }
 
+double distance_to_segment(PlanarPoint p, PlanarPoint a, PlanarPoint b) {
+  const double dx = b.x - a.x;
+  const double dy = b.y - a.y;
+  const double length2 = dx * dx + dy * dy;
+  const double t =
+      length2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / length2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+
+double distance_between(const Arrow& one, const Arrow& other) {
+  const auto side = [](PlanarPoint a, PlanarPoint b, PlanarPoint p) {
+    return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+  };
+  const double s1 = side(one.tail, one.tip, other.tail);
+  const double s2 = side(one.tail, one.tip, other.tip);
+  const double s3 = side(other.tail, other.tip, one.tail);
+  const double s4 = side(other.tail, other.tip, one.tip);
+  if (((s1 < 0 && s2 > 0) || (s1 > 0 && s2 < 0)) && ((s3 < 0 && s4 > 0) || (s3 > 0 && s4 < 0))) {
+    return 0.0;
+  }
+  return std::min({distance_to_segment(one.tail, other.tail, other.tip),
+                   distance_to_segment(one.tip, other.tail, other.tip),
+                   distance_to_segment(other.tail, one.tail, one.tip),
+                   distance_to_segment(other.tip, one.tail, one.tip)});
+}
+
+bool inside_polygon(const Polygon& polygon, PlanarPoint p) {
+  const std::vector<PlanarPoint>& v = polygon.vertices;
+  bool inside = false;
+  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
+    if ((v[i].y > p.y) != (v[j].y > p.y) &&
+        p.x < v[i].x + (p.y - v[i].y) * (v[j].x - v[i].x) / (v[j].y - v[i].y)) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
 DiagramBounds bounds_of(const Polygon& polygon) {
   BoundsOf bounds;
   for (const PlanarPoint& v : polygon.vertices) bounds.add(v);

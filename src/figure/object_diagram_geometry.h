@@ -27,6 +27,16 @@ class BoundsOf {
   DiagramBounds bounds_{kHuge, kHuge, -kHuge, -kHuge};
 };
 
+/// How far `p` lies from the segment from `a` to `b`.
+double distance_to_segment(PlanarPoint p, PlanarPoint a, PlanarPoint b);
+
+/// How close the two arrows come: zero where they cross.
+double distance_between(const Arrow& one, const Arrow& other);
+
+/// True if `p` lies inside the polygon (even-odd rule; a point on the boundary may go
+/// either way).
+bool inside_polygon(const Polygon& polygon, PlanarPoint p);
+
 /// The bounding box of the polygon's vertices.
 DiagramBounds bounds_of(const Polygon& polygon);
 

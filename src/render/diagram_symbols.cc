@@ -70,7 +70,10 @@ Rgb diagram_motion_colour(const figure::ObjectDiagram& diagram) {
 void draw_diagram_key(Canvas& canvas, LegendPanel& key, const figure::ObjectDiagram& diagram) {
   const bool sized = std::any_of(diagram.fingers.begin(), diagram.fingers.end(),
                                  [](const figure::DiagramFinger& f) { return f.force_size; });
-  key.entry("finger force", sized ? "to scale, units of mg" : "direction only",
+  const char* const scale = !sized                           ? "direction only"
+                            : diagram.finger_forces_to_scale ? "to scale, units of mg"
+                                                             : "sizes in mg beside them";
+  key.entry("finger force", scale,
             [&](double x, double y) {
               canvas.draw_arrow({x - 9, y}, {x + 9, y}, kForceArrow, kForce);
             });

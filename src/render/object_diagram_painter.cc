@@ -353,13 +353,12 @@ class ObjectDiagramPainter {
     markers_.push_back({at.x - radius - 1, at.y - radius - 1, at.x + radius + 1, at.y + radius + 1});
   }
 
+  // The fingers' contacts first, the support contacts over them: whether a support contact
+  // stays or breaks is the diagram's answer, and a finger's contact is still marked by its
+  // arrow and name where its dot lies under one. Contacts 3 and 4 closer on the page than
+  // their discs are wide (a support far shorter than the object is tall) are drawn side by
+  // side about their middle, 3 on the left, so that neither hides the other.
   void draw_markers() {
-    for (const figure::SupportContact& contact : diagram_.contacts) {
-      const PagePoint at = on_page(contact.point);
-      draw_contact_disc(canvas_, at, kSupportContactRadius,
-                contact.fate == figure::ContactFate::stays ? kObjectOutline : kWhite);
-      mark(at, kSupportContactRadius);
-    }
     for (const figure::DiagramFinger& finger : diagram_.fingers) {
       const PagePoint at = on_page(finger.contact);
       draw_contact_disc(canvas_, at, kFingerContactRadius, kForce);
@@ -368,6 +367,20 @@ class ObjectDiagramPainter {
       // A warning rings the contact: its shape, not only a colour, says "look at the notes".
       draw_warning_ring(canvas_, at);
       mark(at, kWarningRingRadius);
+    }
+    std::array<PagePoint, 2> support{on_page(diagram_.contacts[0].point),
+                                     on_page(diagram_.contacts[1].point)};
+    const double apart = kSupportContactRadius + 0.5 * kDiagramMarkerOutlineWidth;
+    if (support[1].x - support[0].x < 2 * apart) {
+      const double middle = 0.5 * (support[0].x + support[1].x);
+      support[0].x = middle - apart;
+      support[1].x = middle + apart;
+    }
+    for (std::size_t i = 0; i < support.size(); ++i) {
+      const figure::SupportContact& contact = diagram_.contacts[i];
+      draw_contact_disc(canvas_, support[i], kSupportContactRadius,
+                        contact.fate == figure::ContactFate::stays ? kObjectOutline : kWhite);
+      mark(support[i], kSupportContactRadius);
     }
     const PagePoint g = on_page(diagram_.centre_of_gravity);
     draw_centre_of_gravity(canvas_, g);

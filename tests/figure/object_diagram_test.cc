@@ -64,19 +64,101 @@ std::vector<ObjectDiagram> sample_diagrams() {
   return diagrams;
 }
 
-// Every finger's arrow starts at its contact and points along its inward normal, on the
+// Every finger's arrow points along its inward normal with one end at its contact: from
+// the contact into the object, or, where that would cover G, the weight or another arrow,
+// from outside (above the support, out of the object) with its head at the contact; on the
 // paper's objects, three fingers and random objects alike.
-TEST(ObjectDiagram, ForceArrowsStartAtTheContactsAlongTheInwardNormals) {
+TEST(ObjectDiagram, ForceArrowsMeetTheContactsAlongTheInwardNormals) {
   for (const ObjectDiagram& diagram : sample_diagrams()) {
     for (const DiagramFinger& finger : diagram.fingers) {
       if (!finger.force) continue;
-      EXPECT_EQ(finger.force->tail.x, finger.contact.x);
-      EXPECT_EQ(finger.force->tail.y, finger.contact.y);
+      const PlanarPoint at = finger.pushes_from_outside ? finger.force->tip : finger.force->tail;
+      EXPECT_EQ(at.x, finger.contact.x);
+      EXPECT_EQ(at.y, finger.contact.y);
       const double direction = std::atan2(finger.force->tip.y - finger.force->tail.y,
                                           finger.force->tip.x - finger.force->tail.x);
       EXPECT_LT(angle_between(direction, finger.normal_angle), 64 * kEpsilon);
+      if (finger.pushes_from_outside) {
+        EXPECT_GE(finger.force->tail.y, diagram.support_height - 1e-9 * length_of(*finger.force));
+      }
     }
   }
+  // P1 and P2 keep the paper's arrows, from the contacts inward.
+  for (const ObjectDescription& paper : {test::paper_p1(), test::paper_p2()}) {
+    for (const DiagramFinger& finger : diagram_of(paper).fingers) {
+      EXPECT_FALSE(finger.pushes_from_outside) << paper.name;
+    }
+  }
+}
+
+// A finger pushing down from the top through G (a jam whose q is far off) is drawn from
+// above, its head at its contact, so that it covers neither G nor the weight; the finger
+// pushing level from the side keeps its arrow inside.
+TEST(ObjectDiagram, ForceArrowsKeepOffGAndTheWeight) {
+  const ObjectDescription object{"q-far",
+                                 {{{0, 0}, {4, 0}, {4, 1}, {0, 1.001}}},
+                                 std::nullopt,
+                                 std::nullopt,
+                                 {{EdgePosition{2, 0.5}, "", std::nullopt},
+                                  {EdgePosition{3, 0.5}, "", std::nullopt}}};
+  const ObjectDiagram diagram = diagram_of(object);
+  const double size = std::hypot(4.0, 1.001);
+  for (const DiagramFinger& finger : diagram.fingers) {
+    ASSERT_TRUE(finger.force);
+    const Arrow& arrow = *finger.force;
+    // Distance from G to the arrow, sampled finely.
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= 1000; ++i) {
+      const double t = i / 1000.0;
+      const double x = arrow.tail.x + t * (arrow.tip.x - arrow.tail.x);
+      const double y = arrow.tail.y + t * (arrow.tip.y - arrow.tail.y);
+      nearest = std::min(nearest, std::hypot(x - diagram.centre_of_gravity.x,
+                                             y - diagram.centre_of_gravity.y));
+    }
+    EXPECT_GE(nearest, kArrowClearance * size) << finger.index;
+  }
+  EXPECT_TRUE(diagram.fingers[0].pushes_from_outside);  // the top edge's, pushing down
+  EXPECT_FALSE(diagram.fingers[1].pushes_from_outside);
+}
+
+// A rod 0.5 wide and 100 high needs only 0.0125 mg of each finger: the arrows' scale follows
+// the fingers, so that they are long enough to see (the weight is then not to scale, and a
+// note says so), and they are drawn from outside, since from the contact inward they would
+// run out of the rod's far side.
+TEST(ObjectDiagram, TinyFingerForcesStayVisible) {
+  const ObjectDescription rod{"tall",
+                              {{{0, 0}, {0.5, 0}, {0.5, 100}, {0, 100}}},
+                              std::nullopt,
+                              std::nullopt,
+                              {{EdgePosition{1, 0.3}, "", std::nullopt},
+                               {EdgePosition{3, 0.5}, "", std::nullopt}}};
+  const ObjectDiagram diagram = diagram_of(rod);
+  const double size = std::hypot(0.5, 100.0);
+  for (const DiagramFinger& finger : diagram.fingers) {
+    ASSERT_TRUE(finger.force && finger.force_size);
+    EXPECT_LT(*finger.force_size, 0.1);
+    EXPECT_GE(length_of(*finger.force), kShortestForceArrow * size);
+    EXPECT_TRUE(finger.pushes_from_outside);
+  }
+  EXPECT_TRUE(diagram.finger_forces_to_scale);
+  EXPECT_FALSE(diagram.weight_to_scale);
+  EXPECT_TRUE(has_note(diagram, "The weight mg is not drawn to the forces' scale"));
+}
+
+// A plate 100 wide and 0.5 high has no room for a weight arrow above the support: it still
+// gets one long enough to see, reaching below the support, and the window holds it.
+TEST(ObjectDiagram, FlatObjectStillHasAWeightArrow) {
+  const ObjectDescription plate{"flat",
+                                {{{0, 0}, {100, 0}, {100, 0.5}, {0, 0.5}}},
+                                std::nullopt,
+                                std::nullopt,
+                                {{EdgePosition{1, 0.3}, "", std::nullopt},
+                                 {EdgePosition{3, 0.5}, "", std::nullopt}}};
+  const ObjectDiagram diagram = diagram_of(plate);
+  const double size = std::hypot(100.0, 0.5);
+  EXPECT_GE(length_of(diagram.weight), kShortestWeightArrow * size);
+  EXPECT_LT(diagram.weight.tip.y, diagram.weight.tail.y);
+  EXPECT_LE(diagram.window.y_min, diagram.weight.tip.y);
 }
 
 // The arrows of P1 (16) and P2 (17) are as long as the liftoff forces of Eq. (8), c1* and

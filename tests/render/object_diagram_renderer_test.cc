@@ -305,6 +305,35 @@ TEST(RenderObjectDiagram, ContactsThatStayAreFilledAndThoseThatBreakHollow) {
             0xFFFFFFU);
 }
 
+// A contact that breaks stays hollow where a finger's dot lies on it (a plate 100 wide and
+// 0.5 high, its fingers at its ends), and contacts 3 and 4 of a rod 0.5 wide and 100 high,
+// closer on the page than a disc is wide, are drawn side by side: 3, which breaks, hollow
+// on the left, 4 filled on the right.
+TEST(RenderObjectDiagram, SupportContactsStayVisibleUnderFingersAndEachOther) {
+  const auto rectangle_of = [](const char* name, double width, double height) {
+    return ObjectDescription{name,
+                             {{{0, 0}, {width, 0}, {width, height}, {0, height}}},
+                             std::nullopt,
+                             std::nullopt,
+                             {{EdgePosition{1, 0.3}, "", std::nullopt},
+                              {EdgePosition{3, 0.5}, "", std::nullopt}}};
+  };
+  const figure::ObjectDiagram plate = diagram_of(rectangle_of("flat", 100, 0.5));
+  ASSERT_EQ(plate.contacts[0].fate, figure::ContactFate::breaks);
+  const RenderedImage flat = render_object_diagram_image(plate, {});
+  EXPECT_GT(darkest_near(flat, flat.layout.x_of(0), flat.layout.y_of(0), 1), 200);
+
+  const figure::ObjectDiagram rod = diagram_of(rectangle_of("tall", 0.5, 100));
+  ASSERT_EQ(rod.contacts[0].fate, figure::ContactFate::breaks);
+  ASSERT_EQ(rod.contacts[1].fate, figure::ContactFate::stays);
+  const RenderedImage tall = render_object_diagram_image(rod, {});
+  const double middle = 0.5 * (tall.layout.x_of(0) + tall.layout.x_of(0.5));
+  const double y = tall.layout.y_of(0);
+  const double apart = kSupportContactRadius + 0.5 * kDiagramMarkerOutlineWidth;
+  EXPECT_GT(darkest_near(tall, middle - apart, y, 1), 200);
+  EXPECT_LT(darkest_near(tall, middle + apart, y, 1), 90);
+}
+
 // The chart panel takes the right third of the page; without it the object has the whole
 // width.
 TEST(RenderObjectDiagram, ChartPanelTakesTheRightThird) {

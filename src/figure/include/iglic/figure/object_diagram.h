@@ -37,9 +37,15 @@ inline constexpr double kUnitForceArrow = 0.2;
 /// that is worth drawing to scale.
 inline constexpr double kWeightArrow = 0.15;
 inline constexpr double kShortestWeightArrow = 0.06;
+/// The shortest finger force arrow: a force smaller than that on the diagram's scale is drawn
+/// this long, and the diagram says that it is not to scale.
+inline constexpr double kShortestForceArrow = 0.06;
 /// The most of the height of G above the support that a weight arrow drawn to scale takes,
 /// so that its head stays clear of the support line.
 inline constexpr double kWeightRoom = 0.85;
+/// How close a finger's arrow drawn from its contact inward may come to G, the weight or
+/// another finger's arrow before it is drawn from outside instead.
+inline constexpr double kArrowClearance = 0.03;
 /// The rotation arrow's radius about the contact that stays.
 inline constexpr double kRotationRadius = 0.16;
 /// How far the support line reaches beyond the object on either side.
@@ -107,8 +113,12 @@ struct DiagramFinger {
   double normal_angle{};  ///< psi, the inward normal's direction.
   /// The finger's force, from the contact along the inward normal, as long as the force
   /// (all forces of a diagram share one scale) or kUnitForceArrow where it is not known;
-  /// empty where the force shown is zero.
+  /// empty where the force shown is zero. Where pushes_from_outside, the arrow lies
+  /// outside the object and ends at the contact instead, pointing the same way.
   std::optional<Arrow> force{};
+  /// The arrow is drawn from outside: from the contact inward it would have covered G, the
+  /// weight or another finger's arrow, or run out of the object.
+  bool pushes_from_outside{};
   /// The force's size, units of mg, where known: c1* or c2* (8) at liftoff for two
   /// fingers, the drawn witness's force for more.
   std::optional<double> force_size{};
@@ -172,6 +182,9 @@ struct ObjectDiagram {
   /// False where the weight is not drawn to the forces' scale: where it would be too short
   /// to see, or where the finger forces are not known.
   bool weight_to_scale{};
+  /// False where a finger force too small to see is drawn kShortestForceArrow long rather
+  /// than to scale (its size is in its label); true where there are no sizes.
+  bool finger_forces_to_scale{true};
   std::vector<DiagramFinger> fingers{};  ///< In the object's order.
   /// q (two fingers): where finger 1's line of action meets the vertical through contact 4;
   /// empty where there is none or it lies farther than kFarthestSummingPoint.
