@@ -34,6 +34,16 @@ constexpr double kInsetExtraHeight = 40;
 // A page this much taller than wide puts the panel under the caption, the chart beside its
 // key: beside the object, the panel would leave it a narrow strip of a tall page.
 constexpr double kPortraitAspect = 1.25;
+// The least room the object and its caption need beside the panel, and the least height of
+// the drawing above the caption under a portrait page's panel; with less, the panel goes.
+constexpr double kNarrowestDrawing = 180;
+constexpr double kShortestDrawing = 120;
+// A page narrower or lower than this is compact: the caption in the notes' size, the notes
+// in less of the height, and less padding about the drawing, so that the object keeps
+// room to be seen on the smallest pages.
+constexpr double kCompactPage = 300;
+constexpr double kCompactCaptionShare = 0.2;
+constexpr double kCompactPadding = 14;
 // Labels keep clear of the drawing: they test boxes this far apart along its lines, half
 // as wide as a thin line, the outline, and an arrow's head.
 constexpr double kSampleStep = 5;
@@ -118,7 +128,7 @@ class ObjectDiagramPainter {
     place_labels();
     cairo_restore(cairo_);
     draw_caption();
-    if (diagram_.chart) draw_panel();
+    if (with_panel_) draw_panel();
     return layout_;
   }
 
@@ -128,12 +138,15 @@ class ObjectDiagramPainter {
     const double top = kMargin + (diagram_.title.empty() ? 0 : kTitleRoom);
     double right = page_.width - kMargin;
     double below = 0;  // the panel's room under the caption, on a portrait page
-    portrait_ = diagram_.chart && page_.height > kPortraitAspect * page_.width;
+    with_panel_ = diagram_.chart && panel_fits(top);
+    compact_ = std::min(page_.width, page_.height) < kCompactPage;
+    const double padding = compact_ ? kCompactPadding : kDiagramPadding;
+    portrait_ = with_panel_ && page_.height > kPortraitAspect * page_.width;
     if (portrait_) {
       chart_side_ = std::clamp(0.5 * (page_.width - 2 * kMargin - kPanelGap), kNarrowestPanel,
                                kWidestPanel);
       below = kPanelGap + chart_side_ + kInsetExtraHeight;
-    } else if (diagram_.chart) {
+    } else if (with_panel_) {
       chart_side_ = std::clamp(kPanelShare * page_.width, kNarrowestPanel, kWidestPanel);
       panel_ = {page_.width - kMargin - chart_side_, top, page_.width - kMargin,
                 page_.height - kMargin};
@@ -151,10 +164,8 @@ class ObjectDiagramPainter {
         widest = std::max(widest, canvas_.text_width(label.text));
       }
     }
-    const double side = std::clamp(0.5 * widest, kDiagramPadding,
-                                   kMostSidePadding * (area_.x1 - area_.x0));
-    const Box room{area_.x0 + side, area_.y0 + kDiagramPadding, area_.x1 - side,
-                   area_.y1 - kDiagramPadding};
+    const double side = std::clamp(0.5 * widest, padding, kMostSidePadding * (area_.x1 - area_.x0));
+    const Box room{area_.x0 + side, area_.y0 + padding, area_.x1 - side, area_.y1 - padding};
     const figure::DiagramBounds& w = diagram_.window;
     const double room_width = std::max(1.0, room.x1 - room.x0);
     const double room_height = std::max(1.0, room.y1 - room.y0);
@@ -165,12 +176,26 @@ class ObjectDiagramPainter {
     const double cx = 0.5 * (w.x_min + w.x_max);
     layout_.frame = {room.x0, room.y0, room.x1, room.y0 + (w.y_max - w.y_min) * scale_};
     layout_.window = {cx - half_width, w.y_min, cx + half_width, w.y_max};
-    area_.y1 = layout_.frame.y1 + kDiagramPadding;
+    area_.y1 = layout_.frame.y1 + padding;
     if (portrait_) {
       const double panel_top = area_.y1 + caption + kPanelGap;
       panel_ = {kMargin, panel_top, page_.width - kMargin,
                 std::min(page_.height - kMargin, panel_top + chart_side_ + kInsetExtraHeight)};
     }
+  }
+
+  // Whether the chart panel leaves the object enough of the page: on the smallest pages the
+  // panel is left out, so that the object, its contacts and arrows and the caption stay
+  // legible, rather than all of them squeezed past reading.
+  bool panel_fits(double top) const {
+    if (page_.height > kPortraitAspect * page_.width) {
+      const double side = std::clamp(0.5 * (page_.width - 2 * kMargin - kPanelGap),
+                                     kNarrowestPanel, kWidestPanel);
+      return page_.height - kMargin - top - (kPanelGap + side + kInsetExtraHeight) >=
+             kShortestDrawing + kMostCaptionShare * (page_.height - kMargin - top);
+    }
+    const double side = std::clamp(kPanelShare * page_.width, kNarrowestPanel, kWidestPanel);
+    return page_.width - 2 * kMargin - side - kPanelGap >= kNarrowestDrawing;
   }
 
   // Breaks the caption, the exact answer and the notes into lines of `width`, keeping as
@@ -183,9 +208,11 @@ class ObjectDiagramPainter {
         caption_.push_back({piece, size, bold, colour, line, indent});
       }
     };
-    add(diagram_.motion.caption, kCaptionFont, true, kText, kCaptionLine, kSymbolRoom);
+    add(diagram_.motion.caption, compact_ ? kNoteFont : kCaptionFont, true, kText,
+        compact_ ? kNoteLine : kCaptionLine, kSymbolRoom);
     if (diagram_.multi_finger) add(diagram_.multi_finger->answer, kNoteFont, false, kText, kNoteLine, 0);
-    const double most = kMostCaptionShare * (page_.height - kMargin - top);
+    const double most =
+        (compact_ ? kCompactCaptionShare : kMostCaptionShare) * (page_.height - kMargin - top);
     const auto height = [&] {
       double sum = 0;
       for (const TextLine& line : caption_) sum += line.height;
@@ -565,6 +592,8 @@ class ObjectDiagramPainter {
   PageLayout layout_{};
   Box area_{};   // where the object and its labels go
   Box panel_{};  // the chart and the key
+  bool with_panel_{false};
+  bool compact_{false};     // a small page: see kCompactPage  // the chart panel is drawn: the diagram has one and it fits
   bool portrait_{false};  // the panel under the caption rather than beside the object
   double chart_side_{0};  // the chart's square in the panel
   double scale_{1};  // page units per length unit

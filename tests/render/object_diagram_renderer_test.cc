@@ -334,6 +334,32 @@ TEST(RenderObjectDiagram, SupportContactsStayVisibleUnderFingersAndEachOther) {
   EXPECT_LT(darkest_near(tall, middle + apart, y, 1), 90);
 }
 
+// On the smallest page (200 by 200) the chart panel is left out, so that the object stays
+// large enough to read: its frame spans most of the page's width or a third of its
+// height, and the outline is drawn at its vertices (where no name lies over it); every
+// label stays on the page.
+TEST(RenderObjectDiagram, SmallestPageDrawsTheObjectWithoutThePanel) {
+  for (const ObjectDescription& object : {test::paper_p1(), test::paper_p2()}) {
+    const figure::ObjectDiagram diagram = diagram_of(object);
+    figure::ObjectDiagram unnamed = diagram;
+    unnamed.labels.clear();
+    const RenderedImage image = render_object_diagram_image(unnamed, page_of(200, 200));
+    const PageLayout layout = render_object_diagram_image(diagram, page_of(200, 200)).layout;
+    const double width = layout.frame.x1 - layout.frame.x0;
+    const double height = layout.frame.y1 - layout.frame.y0;
+    EXPECT_TRUE(width >= 100 || height >= 60) << object.name << ": " << width << " by " << height;
+    for (const PlanarPoint& v : diagram.polygon.vertices) {
+      if (v.y == diagram.support_height) continue;
+      EXPECT_LT(darkest_near(image, image.layout.x_of(v.x), image.layout.y_of(v.y), 1), 120)
+          << object.name;
+    }
+    for (const Box& box : layout.labels) {
+      EXPECT_TRUE(contains(Box{0, 0, 200, 200}, box)) << object.name;
+      EXPECT_LT(box.x1, 195) << object.name;  // no panel's text at the right edge
+    }
+  }
+}
+
 // The chart panel takes the right third of the page; without it the object has the whole
 // width.
 TEST(RenderObjectDiagram, ChartPanelTakesTheRightThird) {
