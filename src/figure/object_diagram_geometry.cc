@@ -1,6 +1,7 @@
 #include "object_diagram_geometry.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -23,6 +24,14 @@ constexpr double kSmallestRotationRadius = 0.5 * kRotationRadius;
 // the object, fractions of its size.
 constexpr double kMotionArrow = 0.18;
 constexpr double kMotionGap = 0.06;
+// How far the rotation arrow's arc keeps from the fingers' lines of action and contacts,
+// a fraction of the object's size (about half the drawn arrow's width on the page); the
+// radii it tries, as fractions of kRotationRadius, in order, where the first choice runs
+// into one; the sweep that takes a radius at once, and the least sweep worth drawing.
+constexpr double kArcClearance = 0.025;
+constexpr std::array<double, 7> kArcRadii{1.0, 1.25, 1.5, 0.85, 0.7, 0.6, 0.5};
+constexpr double kGoodClearSweep = kPi / 4;
+constexpr double kShortestClearSweep = kPi / 8;
 
 // The directions, in [0, pi], of the two edges that leave the vertex at `point` (a
 // support contact, so both run upward or along the support), smaller first.
@@ -142,9 +151,10 @@ RotationArrow rotation_about(const PlacedObject& object, int pivot, double size)
   const auto [low, high] = edge_directions_at(object.polygon, centre);
   const double free_from = about_3 ? high + kRotationClearance : kRotationClearance;
   const double free_to = about_3 ? kPi - kRotationClearance : low - kRotationClearance;
+  const bool wide = free_to - free_from >= kNarrowestFreeSide;
   double middle = kHalfPi;
   double sweep = kRotationSweep;
-  if (free_to - free_from >= kNarrowestFreeSide) {
+  if (wide) {
     middle = 0.5 * (free_from + free_to);
     sweep = std::min(sweep, free_to - free_from);
   }
@@ -152,6 +162,68 @@ RotationArrow rotation_about(const PlacedObject& object, int pivot, double size)
   for (const PlacedFinger& finger : object.fingers) {
     const double distance = std::hypot(finger.point.x - centre.x, finger.point.y - centre.y);
     radius = std::min(radius, std::max(kArcInsideFinger * distance, kSmallestRotationRadius * size));
+  }
+  // Whether the arc's point at `angle` on the circle of radius `r` keeps clear of every
+  // finger's line of action and contact.
+  const double clearance = kArcClearance * size;
+  const auto clear = [&](double r, double angle) {
+    const PlanarPoint p = along(centre, angle, r);
+    for (const PlacedFinger& finger : object.fingers) {
+      const double across = std::abs(std::cos(finger.normal_angle) * (p.y - finger.point.y) -
+                                     std::sin(finger.normal_angle) * (p.x - finger.point.x));
+      if (across < clearance) return false;
+      if (std::hypot(p.x - finger.point.x, p.y - finger.point.y) < clearance) return false;
+    }
+    return true;
+  };
+  constexpr int kSamples = 48;
+  const auto clear_between = [&](double r, double from, double to) {
+    for (int i = 0; i <= kSamples; ++i) {
+      if (!clear(r, from + (to - from) * i / kSamples)) return false;
+    }
+    return true;
+  };
+  // Where the first choice runs into a line of action (a finger just above the pivot), the
+  // first of kArcRadii with a clear stretch of the free side kGoodClearSweep long, else the
+  // longest clear arc: a small arc hugging the pivot is hard to see.
+  if (wide && !clear_between(radius, middle - 0.5 * sweep, middle + 0.5 * sweep)) {
+    double best_sweep = 0;
+    double best_middle = middle;
+    double best_radius = 0;
+    for (const double share : kArcRadii) {
+      const double r = share * kRotationRadius * size;
+      double run_start = free_from;
+      bool in_run = false;
+      double longest = 0;
+      double longest_middle = middle;
+      for (int i = 0; i <= kSamples; ++i) {
+        const double angle = free_from + (free_to - free_from) * i / kSamples;
+        const bool ok = clear(r, angle);
+        if (ok && !in_run) run_start = angle;
+        in_run = ok;
+        const double run = std::min(angle - run_start, kRotationSweep);
+        if (ok && run > longest) {
+          longest = run;
+          longest_middle = run_start + 0.5 * run;
+        }
+      }
+      if (longest * r > best_sweep * best_radius) {
+        best_sweep = longest;
+        best_middle = longest_middle;
+        best_radius = r;
+      }
+      if (longest >= std::min(kGoodClearSweep, free_to - free_from)) {
+        best_sweep = longest;
+        best_middle = longest_middle;
+        best_radius = r;
+        break;
+      }
+    }
+    if (best_sweep >= kShortestClearSweep) {
+      sweep = best_sweep;
+      middle = best_middle;
+      radius = best_radius;
+    }
   }
   RotationArrow rotation{centre, radius, middle - 0.5 * sweep, middle + 0.5 * sweep, !about_3};
   if (rotation.clockwise) std::swap(rotation.from_angle, rotation.to_angle);

@@ -161,6 +161,36 @@ TEST(ObjectDiagram, FlatObjectStillHasAWeightArrow) {
   EXPECT_LE(diagram.window.y_min, diagram.weight.tip.y);
 }
 
+// The rolling arc keeps clear of the fingers' lines of action: three fingers on a 4 by 2
+// block, one just above contact 3 pushing level, where contact 4 breaks; the arc about
+// contact 3 goes around that finger's line rather than being squashed under it, and is
+// still long enough to see.
+TEST(ObjectDiagram, RotationArcKeepsOffTheLinesOfAction) {
+  const ObjectDescription block{"three-b4",
+                                {{{0, 0}, {4, 0}, {4, 2}, {0, 2}}},
+                                std::nullopt,
+                                std::nullopt,
+                                {{EdgePosition{1, 0.8}, "", std::nullopt},
+                                 {EdgePosition{3, 0.8}, "", std::nullopt},
+                                 {EdgePosition{2, 0.9}, "", std::nullopt}}};
+  const ObjectDiagram diagram = diagram_of(block);
+  ASSERT_EQ(diagram.motion.rotations.size(), 1u);
+  const RotationArrow& arc = diagram.motion.rotations.front();
+  ASSERT_EQ(arc.pivot.x, 0.0);
+  const double size = std::hypot(4.0, 2.0);
+  EXPECT_GE(std::abs(arc.to_angle - arc.from_angle) * arc.radius, 0.1 * size);
+  for (int i = 0; i <= 32; ++i) {
+    const double angle = arc.from_angle + (arc.to_angle - arc.from_angle) * i / 32.0;
+    const PlanarPoint p{arc.pivot.x + arc.radius * std::cos(angle),
+                        arc.pivot.y + arc.radius * std::sin(angle)};
+    for (const DiagramFinger& finger : diagram.fingers) {
+      const double across = std::abs(std::cos(finger.normal_angle) * (p.y - finger.contact.y) -
+                                     std::sin(finger.normal_angle) * (p.x - finger.contact.x));
+      EXPECT_GE(across, 0.02 * size) << "finger " << finger.index << " at " << angle;
+    }
+  }
+}
+
 // The arrows of P1 (16) and P2 (17) are as long as the liftoff forces of Eq. (8), c1* and
 // c2*, on one scale, and say their sizes as the paper computes them.
 TEST(ObjectDiagram, ForceArrowsAreProportionalToTheLiftoffForces) {
