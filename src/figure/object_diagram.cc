@@ -28,6 +28,10 @@ std::string as_sentence(std::string text) {
   return text;
 }
 
+double length_of(const Arrow& arrow) {
+  return std::hypot(arrow.tip.x - arrow.tail.x, arrow.tip.y - arrow.tail.y);
+}
+
 std::string contact_answer(int contact, bool can_break) {
   return "contact " + std::to_string(contact) + (can_break ? " can break" : " cannot break");
 }
@@ -364,8 +368,18 @@ class DiagramBuilder {
         covers = covers || distance_between(inward, *other.force) < near;
       }
       if (!covers) continue;
-      const Arrow outside{{2 * inward.tail.x - inward.tip.x, 2 * inward.tail.y - inward.tip.y},
-                          inward.tail};
+      Arrow outside{{2 * inward.tail.x - inward.tip.x, 2 * inward.tail.y - inward.tip.y},
+                    inward.tail};
+      // An arrow that shows a direction only may be shortened to end above the support (a
+      // finger pushing up out of a notch in the base), while it stays long enough to see.
+      if (!finger.force_size && outside.tail.y < low && outside.tip.y > outside.tail.y) {
+        const double share = (outside.tip.y - object_.support_height) /
+                             (outside.tip.y - outside.tail.y);
+        if (share * length_of(outside) >= kShortestForceArrow * size_) {
+          outside.tail = {outside.tip.x + share * (outside.tail.x - outside.tip.x),
+                          outside.tip.y + share * (outside.tail.y - outside.tip.y)};
+        }
+      }
       const PlanarPoint middle{0.5 * (outside.tail.x + outside.tip.x),
                                0.5 * (outside.tail.y + outside.tip.y)};
       if (outside.tail.y < low || inside_polygon(object_.polygon, outside.tail) ||

@@ -121,6 +121,27 @@ TEST(ObjectDiagram, ForceArrowsKeepOffGAndTheWeight) {
   EXPECT_FALSE(diagram.fingers[1].pushes_from_outside);
 }
 
+// A finger pushing straight up out of a notch in the base, toward G, with another pushing
+// down from the top (they slide: directions only): its arrow is drawn in the notch from
+// outside, shortened to end above the support, rather than over G and the weight.
+TEST(ObjectDiagram, ArrowOutOfANotchIsShortenedAboveTheSupport) {
+  const ObjectDescription notched{"top-bottom-notch",
+                                  {{{0, 0}, {1, 0}, {1, 0.5}, {2, 0.5}, {2, 0}, {3, 0}, {3, 2},
+                                    {0, 2}}},
+                                  std::nullopt,
+                                  std::nullopt,
+                                  {{EdgePosition{2, 0.5}, "", std::nullopt},
+                                   {EdgePosition{6, 0.5}, "", std::nullopt}}};
+  const ObjectDiagram diagram = diagram_of(notched);
+  const DiagramFinger& up = diagram.fingers[0];
+  ASSERT_TRUE(up.force);
+  EXPECT_FALSE(up.force_size);
+  EXPECT_TRUE(up.pushes_from_outside);
+  EXPECT_GE(up.force->tail.y, diagram.support_height - 1e-12);
+  EXPECT_GE(length_of(*up.force), kShortestForceArrow * std::hypot(3.0, 2.0));
+  EXPECT_LT(up.force->tip.y, diagram.centre_of_gravity.y);
+}
+
 // A rod 0.5 wide and 100 high needs only 0.0125 mg of each finger: the arrows' scale follows
 // the fingers, so that they are long enough to see (the weight is then not to scale, and a
 // note says so), and they are drawn from outside, since from the contact inward they would
