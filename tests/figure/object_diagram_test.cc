@@ -166,6 +166,30 @@ TEST(ObjectDiagram, TinyFingerForcesStayVisible) {
   EXPECT_TRUE(has_note(diagram, "The weight mg is not drawn to the forces' scale"));
 }
 
+// Finger 2 pushing nearly straight up (85 degrees) on a 4 by 2 block needs c2* = 0.504 mg,
+// finger 1 pushing level only c1* = 0.0439 mg: c1*'s arrow, too short to see on the
+// forces' scale, is drawn kShortestForceArrow long, c2*'s stays to scale, and the diagram
+// says that not every finger force is to scale.
+TEST(ObjectDiagram, FingerForceTooSmallToSeeGetsTheShortestArrow) {
+  const ObjectDescription block{"skew",
+                                {{{0, 0}, {4, 0}, {4, 2}, {0, 2}}},
+                                std::nullopt,
+                                std::nullopt,
+                                {{EdgePosition{1, 0.6}, "", std::nullopt},
+                                 {EdgePosition{3, 0.5}, "", 85 * kPi / 180}}};
+  const ObjectDiagram diagram = diagram_of(block);
+  const double size = std::hypot(4.0, 2.0);
+  const DiagramFinger& small = diagram.fingers[0];
+  const DiagramFinger& large = diagram.fingers[1];
+  ASSERT_TRUE(small.force && large.force && small.force_size && large.force_size);
+  EXPECT_LT(*small.force_size / *large.force_size, 0.1);
+  EXPECT_NEAR(length_of(*small.force), kShortestForceArrow * size, 1e-12 * size);
+  EXPECT_NEAR(length_of(*large.force) / length_of(diagram.weight), *large.force_size,
+              1e-12);
+  EXPECT_FALSE(diagram.finger_forces_to_scale);
+  EXPECT_TRUE(has_note(diagram, "Finger forces too small to see are drawn longer than to scale"));
+}
+
 // A plate 100 wide and 0.5 high has no room for a weight arrow above the support: it still
 // gets one long enough to see, reaching below the support, and the window holds it.
 TEST(ObjectDiagram, FlatObjectStillHasAWeightArrow) {
