@@ -59,16 +59,16 @@ TEST(Draw, WritesEachFormatByExtension) {
   }
 }
 
-// Every object of samples/objects.json draws, by name, quietly, at the default page and at
-// a tall odd one.
+// Every object of samples/objects.json draws, by name, quietly, at the default page, at a
+// tall odd one, and at the smallest page plot and draw accept.
 TEST(Draw, EverySampleObjectDraws) {
   const std::string directory = make_scratch_directory("DrawSamples");
   for (const std::string name : {"block", "paper-example-16", "paper-example-17",
                                  "three-fingers-lift-clear", "u-shape-concavity",
                                  "block-near-vertex"}) {
-    for (const std::string size : {"800x600", "400x900"}) {
-      const std::string width = size.substr(0, 3);
-      const std::string height = size.substr(4);
+    for (const std::string size : {"800x600", "400x900", "200x200"}) {
+      const std::string width = size.substr(0, size.find('x'));
+      const std::string height = size.substr(size.find('x') + 1);
       const std::string path = directory + "/" + name + "-" + size + ".png";
       const ProcessResult result = run_iglic({"draw", "samples/objects.json", "--object", name,
                                               "--width", width, "--height", height, "-o", path});
