@@ -68,8 +68,10 @@ target_link_libraries(iglic_core PUBLIC Eigen3::Eigen PRIVATE iglic_core_guard i
 # What each picture shows, as plain data: the chart's curves, labels, markers and notes.
 add_library(iglic_figure STATIC
   src/figure/chart_figure.cc
+  src/figure/object_diagram.cc
+  src/figure/object_diagram_geometry.cc
 )
-target_include_directories(iglic_figure PUBLIC src/figure/include)
+target_include_directories(iglic_figure PUBLIC src/figure/include PRIVATE src/figure)
 target_link_libraries(iglic_figure PUBLIC iglic_core PRIVATE iglic_figure_guard iglic_warnings)
 
 # Reading grasps and writing results: CSV, JSON Lines, JSON, text.
@@ -100,8 +102,12 @@ target_link_libraries(iglic_io PUBLIC iglic_core
 # Drawing figures with Cairo: PNG, SVG, PDF, off-screen.
 add_library(iglic_render STATIC
   src/render/canvas.cc
+  src/render/chart_inset_painter.cc
   src/render/chart_painter.cc
   src/render/chart_renderer.cc
+  src/render/diagram_symbols.cc
+  src/render/object_diagram_painter.cc
+  src/render/object_diagram_renderer.cc
   src/render/style.cc
   src/render/surface.cc
 )
@@ -118,6 +124,7 @@ add_executable(iglic
   cli/chart_options.cc
   cli/analyze_command.cc
   cli/classify_command.cc
+  cli/draw_command.cc
   cli/image_output.cc
   cli/messages.cc
   cli/output_target.cc

@@ -39,7 +39,11 @@ iglic_add_test(core_tests
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 iglic_add_test(figure_tests
   SOURCES figure/chart_figure_test.cc
+          figure/object_diagram_mirror_test.cc
+          figure/object_diagram_test.cc
   LINKS iglic_figure iglic_figure_guard)
+# The diagram's tests draw the core's objects (core/object_fixtures.h) and their own.
+target_include_directories(figure_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 iglic_add_test(io_tests
   SOURCES io/atomic_file_test.cc
           io/csv_table_test.cc
@@ -61,6 +65,7 @@ target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 iglic_add_test(render_tests
   SOURCES render/canvas_test.cc
           render/chart_renderer_test.cc
+          render/object_diagram_renderer_test.cc
           render/style_test.cc
           render/surface_test.cc
   LINKS iglic_render iglic_render_guard iglic_test_support PkgConfig::Cairo)
@@ -77,6 +82,9 @@ iglic_add_test(cli_tests
   LINKS iglic_io iglic_test_support nlohmann_json::nlohmann_json)
 iglic_add_test(plot_tests
   SOURCES cli/plot_command_test.cc
+  LINKS iglic_test_support)
+iglic_add_test(draw_tests
+  SOURCES cli/draw_command_test.cc
   LINKS iglic_test_support)
 
 # The layers hold: each probe is a file of one layer that includes what the layer must not
