@@ -26,6 +26,15 @@ inline ObjectDescription rectangle() {
            {EdgePosition{3, 0.75}, "left", std::nullopt}}};
 }
 
+// The block with its second finger on the top, its normal given as 200 degrees: down and
+// toward -x, into the object, so that both fingers push toward -x and nothing balances them
+// along the support (slide).
+inline ObjectDescription sliding_block() {
+  ObjectDescription block = rectangle();
+  block.fingers[1] = {EdgePosition{2, 0.5}, "top", 200.0 * kPi / 180.0};
+  return block;
+}
+
 // A symmetric trapezoid, 4 wide at the base and 2 at the top, 2 high; the centre of gravity
 // is its area centroid (2, 8/9); the fingers at the middles of the slanted sides.
 inline ObjectDescription trapezoid() {

@@ -3,6 +3,8 @@
 // diagram of an object as the coming command draws it: placed, analysed, warned about.
 
 #include <optional>
+#include <stdexcept>
+#include <variant>
 
 #include "core/object_fixtures.h"
 #include "iglic/figure/object_diagram.h"
@@ -36,7 +38,13 @@ inline figure::ObjectDiagram diagram_of(const PlacedObject& object,
 // The same from a description that place_object accepts.
 inline figure::ObjectDiagram diagram_of(const ObjectDescription& description,
                                         const figure::ObjectDiagramOptions& options = {}) {
-  return diagram_of(*place(description), options);
+  // A fixture that cannot be placed is a mistake in the test: say which, rather than
+  // read an empty optional.
+  auto placed = place_object(description);
+  if (const auto* error = std::get_if<ObjectError>(&placed)) {
+    throw std::logic_error("fixture " + description.name + " cannot be placed: " + describe(*error));
+  }
+  return diagram_of(std::get<PlacedObject>(placed), options);
 }
 
 }  // namespace iglic::test

@@ -45,8 +45,7 @@ const DiagramLabel* label(const ObjectDiagram& diagram, const std::string& text)
 
 // The diagrams of every object these tests use.
 std::vector<ObjectDiagram> sample_diagrams() {
-  ObjectDescription sliding = test::rectangle();
-  sliding.fingers[1].normal_angle = kPi;  // both fingers push toward -x
+  const ObjectDescription sliding = test::sliding_block();
   std::vector<ObjectDiagram> diagrams{
       diagram_of(test::paper_p1()),     diagram_of(test::paper_p2()),
       diagram_of(test::rectangle()),    diagram_of(test::trapezoid()),
@@ -395,12 +394,10 @@ TEST(ObjectDiagram, JammedGraspDrawsDirectionsOnly) {
 // Fingers that both push toward -x slide the object toward -x; the notes say why, and the
 // chart panel has no P.
 TEST(ObjectDiagram, SlidingSaysWhyAndHasNoPointOnTheChart) {
-  ObjectDescription block = test::rectangle();
-  block.fingers[1].normal_angle = kPi;
-  const ObjectDiagram diagram = diagram_of(block);
+  const ObjectDiagram diagram = diagram_of(test::sliding_block());
   EXPECT_EQ(diagram.motion.outcome, Outcome::slide);
   EXPECT_EQ(diagram.motion.caption, "slides: the fingers do not oppose along the support");
-  EXPECT_TRUE(has_note(diagram, "Finger 0 (right) and finger 1 (left) both push toward -x"));
+  EXPECT_TRUE(has_note(diagram, "Finger 0 (right) and finger 1 (top) both push toward -x"));
   ASSERT_TRUE(diagram.motion.translation);
   EXPECT_LT(diagram.motion.translation->tip.x, diagram.motion.translation->tail.x);
   EXPECT_LT(diagram.motion.translation->tail.x, 0.0);  // beside the block's left side

@@ -34,8 +34,7 @@ PageOptions page_of(double width, double height) {
 
 // The diagrams of the paper's objects, a jam, a slide and three fingers.
 std::vector<figure::ObjectDiagram> sample_diagrams() {
-  ObjectDescription sliding = test::rectangle();
-  sliding.fingers[1].normal_angle = kPi;
+  const ObjectDescription sliding = test::sliding_block();
   ObjectDescription warned = test::paper_p2();
   warned.fingers[1].where = EdgePosition{5, 0.97};
   return {diagram_of(test::paper_p1()),      diagram_of(test::paper_p2()),
