@@ -85,6 +85,7 @@ add_library(iglic_io STATIC
   src/io/grasp_record_reader.cc
   src/io/input_lines.cc
   src/io/json_stream.cc
+  src/io/line_blocks.cc
   src/io/number_text.cc
   src/io/object_record_reader.cc
   src/io/object_sniffing.cc
@@ -94,7 +95,9 @@ add_library(iglic_io STATIC
   src/io/text_quote.cc
 )
 target_include_directories(iglic_io PUBLIC src/io/include PRIVATE src/io)
-target_link_libraries(iglic_io PUBLIC iglic_core
+# The ordered block pipeline (iglic/io/ordered_blocks.h) runs worker threads.
+find_package(Threads REQUIRED)
+target_link_libraries(iglic_io PUBLIC iglic_core Threads::Threads
                       PRIVATE nlohmann_json::nlohmann_json iglic_io_guard iglic_warnings)
 
 # Drawing figures with Cairo: PNG, SVG, PDF, off-screen.

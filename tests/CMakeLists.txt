@@ -47,6 +47,7 @@ iglic_add_test(io_tests
           io/number_text_test.cc
           io/grasp_reader_test.cc
           io/object_reader_test.cc
+          io/ordered_blocks_test.cc
           io/grasp_record_reader_test.cc
           io/json_stream_test.cc
           io/record_fields_test.cc

@@ -119,30 +119,53 @@ void append_csv_cells(std::string& out, const auto& row) {
   }
 }
 
+// Where a writer's text goes: a sink's buffer, flushed as it fills, or, for a row writer,
+// a string that holds bare rows (no header, nothing between or around them).
+class Output {
+ public:
+  explicit Output(OutputSink& sink) : out_(sink.buffer()), sink_(&sink) {}
+  explicit Output(std::string& rows) : out_(rows) {}
+  std::string& text() { return out_; }
+  bool rows_only() const { return sink_ == nullptr; }
+  void maybe_flush() {
+    if (sink_ != nullptr) sink_->maybe_flush();
+  }
+
+ private:
+  std::string& out_;
+  OutputSink* sink_{nullptr};
+};
+
 class CsvWriter : public AnalysisWriter {
  public:
-  CsvWriter(OutputSink& sink, bool error_column) : sink_(sink), error_column_(error_column) {}
-  void begin() override { append_csv_header(sink_.buffer(), error_column_); }
+  CsvWriter(Output output, bool error_column) : output_(output), error_column_(error_column) {}
+  void begin() override {
+    if (!output_.rows_only()) append_csv_header(output_.text(), error_column_);
+  }
   void write(const ObjectAnalysis& analysis) override {
-    std::string& out = sink_.buffer();
+    std::string& out = output_.text();
     append_csv_cells(out, AnalysisRow{analysis});
     if (error_column_) out += ',';
     out += '\n';
-    sink_.maybe_flush();
+    output_.maybe_flush();
   }
   void write_error(const RecordError& error) override {
-    std::string& out = sink_.buffer();
+    std::string& out = output_.text();
     append_csv_cells(out, ErrorRow{error});
     if (error_column_) {
       out += ',';
       append_csv_text(out, error.message);
     }
     out += '\n';
-    sink_.maybe_flush();
+    output_.maybe_flush();
+  }
+  void write_formatted(std::string_view row) override {
+    output_.text().append(row);
+    output_.maybe_flush();
   }
 
  private:
-  OutputSink& sink_;
+  Output output_;
   bool error_column_;
 };
 
@@ -239,82 +262,112 @@ void append_json_error(std::string& out, const RecordError& error) {
 
 class JsonLinesWriter : public AnalysisWriter {
  public:
-  explicit JsonLinesWriter(OutputSink& sink) : sink_(sink) {}
+  explicit JsonLinesWriter(Output output) : output_(output) {}
   void write(const ObjectAnalysis& analysis) override {
-    append_json_record(sink_.buffer(), analysis);
-    sink_.buffer() += '\n';
-    sink_.maybe_flush();
+    append_json_record(output_.text(), analysis);
+    output_.text() += '\n';
+    output_.maybe_flush();
   }
   void write_error(const RecordError& error) override {
-    append_json_error(sink_.buffer(), error);
-    sink_.buffer() += '\n';
-    sink_.maybe_flush();
+    append_json_error(output_.text(), error);
+    output_.text() += '\n';
+    output_.maybe_flush();
+  }
+  void write_formatted(std::string_view row) override {
+    output_.text().append(row);
+    output_.maybe_flush();
   }
 
  private:
-  OutputSink& sink_;
+  Output output_;
 };
 
 // {"analyses": [ ... ]}, one record a line, so it streams like the others.
 class JsonDocumentWriter : public AnalysisWriter {
  public:
-  explicit JsonDocumentWriter(OutputSink& sink) : sink_(sink) {}
-  void begin() override { sink_.buffer().append("{\"analyses\": ["); }
+  explicit JsonDocumentWriter(Output output) : output_(output) {}
+  void begin() override {
+    if (!output_.rows_only()) output_.text().append("{\"analyses\": [");
+  }
   void write(const ObjectAnalysis& analysis) override {
     separate();
-    append_json_record(sink_.buffer(), analysis);
-    sink_.maybe_flush();
+    append_json_record(output_.text(), analysis);
+    output_.maybe_flush();
   }
   void write_error(const RecordError& error) override {
     separate();
-    append_json_error(sink_.buffer(), error);
-    sink_.maybe_flush();
+    append_json_error(output_.text(), error);
+    output_.maybe_flush();
   }
-  void end() override { sink_.buffer().append(first_ ? "]}\n" : "\n]}\n"); }
+  void write_formatted(std::string_view row) override {
+    separate();
+    output_.text().append(row);
+    output_.maybe_flush();
+  }
+  void end() override {
+    if (!output_.rows_only()) output_.text().append(first_ ? "]}\n" : "\n]}\n");
+  }
 
  private:
   void separate() {
-    sink_.buffer().append(first_ ? "\n" : ",\n");
+    if (output_.rows_only()) return;
+    output_.text().append(first_ ? "\n" : ",\n");
     first_ = false;
   }
-  OutputSink& sink_;
+  Output output_;
   bool first_{true};
 };
 
 class TextWriter : public AnalysisWriter {
  public:
-  explicit TextWriter(OutputSink& sink) : sink_(sink) {}
+  explicit TextWriter(Output output) : output_(output) {}
   void write(const ObjectAnalysis& analysis) override {
     separate();
-    sink_.buffer().append(explain_object_analysis(analysis));
-    sink_.maybe_flush();
+    output_.text().append(explain_object_analysis(analysis));
+    output_.maybe_flush();
   }
   void write_error(const RecordError& error) override {
     separate();
-    sink_.buffer().append("error: " + error.message + "\noutcome: error\n");
-    sink_.maybe_flush();
+    output_.text().append("error: " + error.message + "\noutcome: error\n");
+    output_.maybe_flush();
+  }
+  void write_formatted(std::string_view row) override {
+    separate();
+    output_.text().append(row);
+    output_.maybe_flush();
   }
 
  private:
   void separate() {
-    if (!first_) sink_.buffer() += '\n';
+    if (output_.rows_only()) return;
+    if (!first_) output_.text() += '\n';
     first_ = false;
   }
-  OutputSink& sink_;
+  Output output_;
   bool first_{true};
 };
+
+std::unique_ptr<AnalysisWriter> make_writer(OutputFormat format, Output output,
+                                            bool error_column) {
+  switch (format) {
+    case OutputFormat::text: return std::make_unique<TextWriter>(output);
+    case OutputFormat::csv: return std::make_unique<CsvWriter>(output, error_column);
+    case OutputFormat::jsonl: return std::make_unique<JsonLinesWriter>(output);
+    case OutputFormat::json: return std::make_unique<JsonDocumentWriter>(output);
+  }
+  return nullptr;
+}
 
 }  // namespace
 
 std::unique_ptr<AnalysisWriter> make_analysis_writer(OutputFormat format, OutputSink& sink,
                                                      bool error_column) {
-  switch (format) {
-    case OutputFormat::text: return std::make_unique<TextWriter>(sink);
-    case OutputFormat::csv: return std::make_unique<CsvWriter>(sink, error_column);
-    case OutputFormat::jsonl: return std::make_unique<JsonLinesWriter>(sink);
-    case OutputFormat::json: return std::make_unique<JsonDocumentWriter>(sink);
-  }
-  return nullptr;
+  return make_writer(format, Output(sink), error_column);
+}
+
+std::unique_ptr<AnalysisWriter> make_analysis_row_writer(OutputFormat format, std::string& rows,
+                                                         bool error_column) {
+  return make_writer(format, Output(rows), error_column);
 }
 
 }  // namespace iglic::io

@@ -170,7 +170,7 @@ bool GraspJsonReader::hand_over_unreadable(std::string message) {
 
 void GraspJsonReader::warn_about_unknown_key(std::string_view key, const JsonPosition& position) {
   if (is_output_field(key)) return;
-  warnings_.warn(key, position,
+  warnings_.warn(key, position.text(),
                  "ignoring unknown key " + quote_for_message(key) + " in grasp records (known: " +
                      input_field_list_ + ")");
 }

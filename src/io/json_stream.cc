@@ -58,7 +58,9 @@ class StreamHandler : public nlohmann::json_sax<Json> {
  public:
   enum class Mode { document, lines };
 
-  StreamHandler(Mode mode, LineReader& reader, std::string_view source_name,
+  // `reader` is where a document's positions come from; JSON Lines number their lines
+  // themselves (start_line), and may come from a block of lines without a reader.
+  StreamHandler(Mode mode, LineReader* reader, std::string_view source_name,
                 JsonRecordReader& records)
       : mode_(mode), reader_(reader), source_name_(source_name), records_(records),
         record_depth_(mode == Mode::document ? 2 : 0) {}
@@ -78,8 +80,9 @@ class StreamHandler : public nlohmann::json_sax<Json> {
   // records array's, nor a setting's.
   void allow_one_record() { one_record_allowed_ = true; }
 
-  // For JSON Lines: prepares for the next line.
-  void start_line() {
+  // For JSON Lines: prepares for the line numbered `line_number`.
+  void start_line(std::size_t line_number) {
+    line_number_ = line_number;
     depth_ = 0;
     skip_depth_ = 0;
     key_value_expected_ = false;
@@ -207,8 +210,8 @@ class StreamHandler : public nlohmann::json_sax<Json> {
   };
 
   JsonPosition current_position() const {
-    if (mode_ == Mode::lines) return {source_name_, reader_.line_number(), 0, false};
-    return {source_name_, reader_.line_number(), reader_.column(), true};
+    if (mode_ == Mode::lines) return {source_name_, line_number_, 0, false};
+    return {source_name_, reader_->line_number(), reader_->column(), true};
   }
 
   // The path of the value being read, whole or, for a reader, from `root_depth` on.
@@ -254,7 +257,7 @@ class StreamHandler : public nlohmann::json_sax<Json> {
       return become_record(frame);
     }
     if (!known) {
-      warnings_->warn("$." + std::string(key), position,
+      warnings_->warn("$." + std::string(key), position.text(),
                       "ignoring unknown key " + path().text() + " (known: " + document_keys_ +
                           ")");
       skip_next_value_ = true;
@@ -394,7 +397,8 @@ class StreamHandler : public nlohmann::json_sax<Json> {
   }
 
   Mode mode_;
-  LineReader& reader_;
+  LineReader* reader_;
+  std::size_t line_number_{0};  // in JSON Lines
   std::string_view source_name_;
   JsonRecordReader& records_;
   std::string_view records_key_{};
@@ -476,16 +480,23 @@ std::string JsonPath::text() const {
   return text;
 }
 
-void UnknownKeyWarnings::warn(std::string_view key, const JsonPosition& position,
-                              const std::string& message) {
+void UnknownKeyWarnings::warn(std::string_view key, std::string_view place,
+                              std::string_view message) {
   constexpr std::size_t kMostWarnings = 20;
+  if (pass_on_) {
+    // Undecided: only a key's first warning can be given, so only that one is passed on.
+    if (warned_.contains(key)) return;
+    warned_.emplace(key);
+    pass_on_({std::string(key), std::string(place), std::string(message)});
+    return;
+  }
   if (warned_.size() > kMostWarnings || warned_.contains(key)) return;
   warned_.emplace(key);
   if (warned_.size() > kMostWarnings) {
-    warn_(position.text() + ": further unknown keys are ignored without a warning");
+    warn_(std::string(place) + ": further unknown keys are ignored without a warning");
     return;
   }
-  warn_(position.text() + ": " + message);
+  warn_(std::string(place).append(": ").append(message));
 }
 
 void JsonRecordReader::end_container(JsonContainer, const JsonPath&, const JsonPosition&) {}
@@ -523,7 +534,7 @@ class NoSettings final : public JsonSettingsReader {
 ReadOutcome read_json_document(LineReader& reader, std::string_view source_name,
                                std::string_view records_key, JsonRecordReader& records,
                                JsonSettingsReader& settings, UnknownKeyWarnings& warnings) {
-  StreamHandler handler(StreamHandler::Mode::document, reader, source_name, records);
+  StreamHandler handler(StreamHandler::Mode::document, &reader, source_name, records);
   handler.read_document(records_key, settings, warnings);
   const bool complete = Json::sax_parse(ByteIterator(reader), ByteIterator(), &handler);
   return document_outcome(handler, complete, reader, source_name, records_key);
@@ -532,7 +543,7 @@ ReadOutcome read_json_document(LineReader& reader, std::string_view source_name,
 ReadOutcome read_json_records_or_record(LineReader& reader, std::string_view source_name,
                                         std::string_view records_key, JsonRecordReader& records,
                                         UnknownKeyWarnings& warnings) {
-  StreamHandler handler(StreamHandler::Mode::document, reader, source_name, records);
+  StreamHandler handler(StreamHandler::Mode::document, &reader, source_name, records);
   NoSettings settings;
   handler.read_document(records_key, settings, warnings);
   handler.allow_one_record();
@@ -540,22 +551,58 @@ ReadOutcome read_json_records_or_record(LineReader& reader, std::string_view sou
   return document_outcome(handler, complete, reader, source_name, records_key);
 }
 
+namespace {
+
+// One line of JSON Lines, not blank. A line that is not a JSON object is one bad record;
+// the next line starts afresh. Returns false where the reader stops.
+bool read_json_line(StreamHandler& handler, JsonRecordReader& records, std::string_view line,
+                    std::size_t line_number) {
+  handler.start_line(line_number);
+  return Json::sax_parse(line.begin(), line.end(), &handler)
+             ? records.hand_over()
+             : records.hand_over_unreadable(handler.invalid_message());
+}
+
+}  // namespace
+
 ReadOutcome read_json_lines(LineReader& reader, std::string_view source_name,
                             JsonRecordReader& records) {
-  StreamHandler handler(StreamHandler::Mode::lines, reader, source_name, records);
+  StreamHandler handler(StreamHandler::Mode::lines, nullptr, source_name, records);
   std::string_view line;
   LineReader::Status status;
   while ((status = reader.next_line(line)) == LineReader::Status::line) {
     if (is_blank(line)) continue;
-    handler.start_line();
-    // A line that is not a JSON object is one bad record; the next line starts afresh.
-    const bool keep_reading = Json::sax_parse(line.begin(), line.end(), &handler)
-                                  ? records.hand_over()
-                                  : records.hand_over_unreadable(handler.invalid_message());
-    if (!keep_reading) return {ReadOutcome::Kind::stopped, {}};
+    if (!read_json_line(handler, records, line, reader.line_number())) {
+      return {ReadOutcome::Kind::stopped, {}};
+    }
   }
   if (status != LineReader::Status::end) return line_failure(reader, status, source_name);
   return {};
+}
+
+class JsonLineBlockReader::Handler : public StreamHandler {
+ public:
+  using StreamHandler::StreamHandler;
+};
+
+JsonLineBlockReader::JsonLineBlockReader(std::string_view source_name, JsonRecordReader& records)
+    : records_(records),
+      handler_(std::make_unique<Handler>(StreamHandler::Mode::lines, nullptr, source_name,
+                                         records)) {}
+
+JsonLineBlockReader::~JsonLineBlockReader() = default;
+
+bool JsonLineBlockReader::read(const LineBlock& block) {
+  std::string_view rest = block.text;
+  std::size_t line_number = block.first_line;
+  while (!rest.empty()) {
+    const std::size_t end = rest.find('\n');
+    const std::string_view line = rest.substr(0, end);
+    rest.remove_prefix(end == std::string_view::npos ? rest.size() : end + 1);
+    if (!is_blank(line) && !read_json_line(*handler_, records_, line, line_number)) return false;
+    ++line_number;
+  }
+  return true;
 }
 
 }  // namespace iglic::io

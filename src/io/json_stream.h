@@ -12,16 +12,17 @@
 // records array go to a settings reader.
 
 #include <cstddef>
-#include <functional>
+#include <memory>
 #include <optional>
-#include <set>
 #include <span>
 #include <string>
 #include <string_view>
 #include <utility>
 
 #include "iglic/io/grasp_reader.h"
+#include "iglic/io/line_blocks.h"
 #include "iglic/io/streams.h"
+#include "iglic/io/unknown_key_warnings.h"
 
 namespace iglic::io {
 
@@ -84,23 +85,6 @@ enum class JsonContainer { object, array };
 enum class JsonNext {
   read,  ///< Hand over the events of what it holds, and its end.
   skip,  ///< Pass over it whole: no events for what it holds, nor for its end.
-};
-
-/// Warnings about unknown keys, once per key and twenty at the most, then once more to
-/// say so, so that an input with ever new keys neither floods standard error nor grows
-/// memory. The stream and the record readers of one input share one.
-class UnknownKeyWarnings {
- public:
-  explicit UnknownKeyWarnings(std::function<void(std::string_view)> warn)
-      : warn_(std::move(warn)) {}
-
-  /// Warns `<position>: <message>`, unless `key` was warned about already or the limit
-  /// has been reached.
-  void warn(std::string_view key, const JsonPosition& position, const std::string& message);
-
- private:
-  std::function<void(std::string_view)> warn_;
-  std::set<std::string, std::less<>> warned_{};
 };
 
 /// Reads one kind of record from JSON events. A record is an object: an element of a
@@ -180,5 +164,24 @@ ReadOutcome read_json_records_or_record(LineReader& reader, std::string_view sou
 /// well-formed record is a bad record, and the next line starts afresh.
 ReadOutcome read_json_lines(LineReader& reader, std::string_view source_name,
                             JsonRecordReader& records);
+
+/// Reads JSON Lines a block at a time (iglic/io/line_blocks.h), as read_json_lines reads
+/// them, each block apart from the rest, so that blocks can be read on several threads
+/// (one reader each). Its parser state is kept from block to block.
+class JsonLineBlockReader {
+ public:
+  JsonLineBlockReader(std::string_view source_name, JsonRecordReader& records);
+  ~JsonLineBlockReader();
+  JsonLineBlockReader(const JsonLineBlockReader&) = delete;
+  JsonLineBlockReader& operator=(const JsonLineBlockReader&) = delete;
+
+  /// Hands over the block's records in order; false where the record reader stopped.
+  bool read(const LineBlock& block);
+
+ private:
+  class Handler;
+  JsonRecordReader& records_;
+  std::unique_ptr<Handler> handler_;
+};
 
 }  // namespace iglic::io

@@ -248,7 +248,7 @@ bool ObjectJsonReader::hand_over_unreadable(std::string message) {
 
 void ObjectJsonReader::warn_about_unknown_key(std::string_view key, std::string_view known,
                                               const JsonPosition& position) {
-  warnings_.warn(key, position,
+  warnings_.warn(key, position.text(),
                  "ignoring unknown key " + quote_for_message(key) + " (known: " +
                      std::string(known) + ")");
 }
@@ -260,6 +260,27 @@ ReadOutcome read_objects(LineReader& reader, ObjectInputFormat format,
   ObjectJsonReader objects(visitor, warnings);
   if (format == ObjectInputFormat::jsonl) return read_json_lines(reader, source_name, objects);
   return read_json_records_or_record(reader, source_name, "objects", objects, warnings);
+}
+
+struct ObjectLineBlockReader::Parts {
+  Parts(std::string_view source_name, ObjectVisitor& visitor)
+      : warnings(UnknownKeyWarnings::undecided(
+            [&visitor](UnknownKeyWarning warning) { visitor.on_undecided_warning(warning); })),
+        objects(visitor, warnings), lines(source_name, objects) {}
+  UnknownKeyWarnings warnings;
+  ObjectJsonReader objects;
+  JsonLineBlockReader lines;
+};
+
+ObjectLineBlockReader::ObjectLineBlockReader(std::string_view source_name,
+                                             ObjectVisitor& visitor)
+    : parts_(std::make_unique<Parts>(source_name, visitor)) {}
+
+ObjectLineBlockReader::~ObjectLineBlockReader() = default;
+
+bool ObjectLineBlockReader::read(const LineBlock& block) {
+  parts_->warnings.forget();
+  return parts_->lines.read(block);
 }
 
 std::optional<ObjectInputFormat> choose_object_input_format(

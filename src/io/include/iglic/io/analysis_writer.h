@@ -6,6 +6,8 @@
 // same double, as classify writes them.
 
 #include <memory>
+#include <string>
+#include <string_view>
 
 #include "iglic/core/object_analysis.h"
 #include "iglic/io/grasp_reader.h"
@@ -22,6 +24,9 @@ class AnalysisWriter {
   virtual void write(const ObjectAnalysis& analysis) = 0;
   /// An object that could not be read or placed: outcome `error` and its message.
   virtual void write_error(const RecordError& error) = 0;
+  /// A row that a row writer of the same format (make_analysis_row_writer) wrote, with
+  /// what this writer puts between rows.
+  virtual void write_formatted(std::string_view row) = 0;
   /// After the last record, also when the run stops early, so a JSON document is closed.
   virtual void end() {}
 };
@@ -30,5 +35,12 @@ class AnalysisWriter {
 /// --keep-going, where rows may carry errors).
 std::unique_ptr<AnalysisWriter> make_analysis_writer(OutputFormat format, OutputSink& sink,
                                                      bool error_column);
+
+/// A writer of bare rows, appended to `rows` as make_analysis_writer's writer would write
+/// them but without a header, separators or a document's opening and closing: rows
+/// formatted apart (on worker threads) for a writer of the same format to write out with
+/// write_formatted, in order.
+std::unique_ptr<AnalysisWriter> make_analysis_row_writer(OutputFormat format, std::string& rows,
+                                                         bool error_column);
 
 }  // namespace iglic::io

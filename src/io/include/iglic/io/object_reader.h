@@ -9,13 +9,16 @@
 // object that rests and can be grasped is the core's place_object to say, worded with the
 // object's place (ObjectVisitor::on_object).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 
 #include "iglic/core/object.h"
 #include "iglic/io/grasp_reader.h"
+#include "iglic/io/line_blocks.h"
 #include "iglic/io/streams.h"
+#include "iglic/io/unknown_key_warnings.h"
 
 namespace iglic::io {
 
@@ -39,12 +42,40 @@ class ObjectVisitor {
   virtual bool on_record_error(const RecordError& error) = 0;
   /// Something suspicious but harmless, such as an unknown key; once per key.
   virtual void on_warning(std::string_view message) = 0;
+  /// From an ObjectLineBlockReader, which reads a block apart from the rest of the input:
+  /// a warning about an unknown key that the input's one deciding UnknownKeyWarnings
+  /// gives or not, in input order (iglic/io/unknown_key_warnings.h). By default it is
+  /// given as it is.
+  virtual void on_undecided_warning(const UnknownKeyWarning& warning) {
+    on_warning(warning.place + ": " + warning.message);
+  }
 };
 
 /// Reads every object from `reader` in `format`, handing them to `visitor` in input order.
 /// `source_name` names the input in messages (a path, or `<stdin>`).
 ReadOutcome read_objects(LineReader& reader, ObjectInputFormat format,
                          std::string_view source_name, ObjectVisitor& visitor);
+
+/// Reads the objects of JSON Lines a block at a time (iglic/io/line_blocks.h), each block
+/// apart from the rest of the input, so that blocks can be read on several threads, one
+/// reader each: the same objects and errors, with the same places, as read_objects, in
+/// input order within the block. Warnings about unknown keys go to the visitor's
+/// on_undecided_warning. Its parser's memory is kept from block to block.
+class ObjectLineBlockReader {
+ public:
+  /// `source_name` names the input in messages; `visitor` must outlive the reader.
+  ObjectLineBlockReader(std::string_view source_name, ObjectVisitor& visitor);
+  ~ObjectLineBlockReader();
+  ObjectLineBlockReader(const ObjectLineBlockReader&) = delete;
+  ObjectLineBlockReader& operator=(const ObjectLineBlockReader&) = delete;
+
+  /// Hands the block's objects to the visitor; false where the visitor stopped.
+  bool read(const LineBlock& block);
+
+ private:
+  struct Parts;
+  std::unique_ptr<Parts> parts_;
+};
 
 /// True when the JSON or JSON Lines input at `fd`, a file that can be read from any offset,
 /// holds objects rather than grasps: the first object's first key that only one of the two

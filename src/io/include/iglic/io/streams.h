@@ -5,6 +5,7 @@
 // full disk instead of dying of SIGPIPE or losing data silently.
 
 #include <cstddef>
+#include <cstring>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -41,6 +42,12 @@ class LineReader {
     ++column_;
     byte_started_line_ = byte == '\n';
     return byte;
+  }
+
+  /// True when the next line is whole in the buffer, so that next_line returns it without
+  /// reading (and so without waiting for input).
+  bool has_whole_line() const {
+    return started_ && std::memchr(buffer_.data() + begin_, '\n', end_ - begin_) != nullptr;
   }
 
   /// 1-based number of the line last returned (or the line next_byte() is in).
