@@ -1,16 +1,24 @@
 #include "analyze_command.h"
 
+#include <algorithm>
+#include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <variant>
+#include <vector>
 
 #include "exit_status.h"
 #include "iglic/core/number_format.h"
 #include "iglic/core/object_analysis.h"
 #include "iglic/io/analysis_writer.h"
+#include "iglic/io/line_blocks.h"
 #include "iglic/io/object_reader.h"
+#include "iglic/io/ordered_blocks.h"
 #include "iglic/io/streams.h"
+#include "iglic/io/unknown_key_warnings.h"
 #include "messages.h"
 #include "output_target.h"
 
@@ -24,7 +32,22 @@ struct AnalyzeOptions {
   std::optional<std::string> output{};  ///< A path; standard output when absent or "-".
   double vertex_margin{kNearVertexFraction};
   bool keep_going{false};
+  std::optional<std::size_t> threads{};  ///< Worker threads; all cores when absent.
 };
+
+// The object placed and analysed, or why it could not be placed, worded with its place.
+std::variant<ObjectAnalysis, io::RecordError> analyse(const ObjectDescription& object,
+                                                      std::string_view place,
+                                                      double vertex_margin) {
+  std::variant<PlacedObject, ObjectError> placed = place_object(object);
+  if (const auto* error = std::get_if<ObjectError>(&placed)) {
+    io::RecordError record_error;
+    record_error.message = io::describe_object_error(place, object, *error);
+    if (!object.name.empty()) record_error.name = object.name;
+    return record_error;
+  }
+  return analyze_object(std::get<PlacedObject>(std::move(placed)), vertex_margin);
+}
 
 // Places and analyses each object as it arrives and writes its row before the next is
 // read; a bad object follows classify's policy for bad records.
@@ -35,14 +58,9 @@ class AnalyzingVisitor : public io::ObjectVisitor {
       : writer_(writer), sink_(sink), keep_going_(keep_going), vertex_margin_(vertex_margin) {}
 
   bool on_object(const ObjectDescription& object, std::string_view place) override {
-    std::variant<PlacedObject, ObjectError> placed = place_object(object);
-    if (const auto* error = std::get_if<ObjectError>(&placed)) {
-      io::RecordError record_error;
-      record_error.message = io::describe_object_error(place, object, *error);
-      if (!object.name.empty()) record_error.name = object.name;
-      return on_record_error(record_error);
-    }
-    writer_.write(analyze_object(std::get<PlacedObject>(std::move(placed)), vertex_margin_));
+    const auto analysed = analyse(object, place, vertex_margin_);
+    if (const auto* error = std::get_if<io::RecordError>(&analysed)) return on_record_error(*error);
+    writer_.write(std::get<ObjectAnalysis>(analysed));
     return !sink_.failed();
   }
   bool on_record_error(const io::RecordError& error) override {
@@ -66,6 +84,154 @@ class AnalyzingVisitor : public io::ObjectVisitor {
   double vertex_margin_;
   bool had_bad_record_{false};
 };
+
+// The parallel path (--threads above 1, JSON Lines input): blocks of lines are read on
+// the main thread, each placed, analysed and formatted on a worker thread, and written in
+// input order on a writer thread, which alone writes the output and the messages, as the
+// one-thread path would have: the same bytes, the same messages in the same order, and
+// the same stop at the first bad object without --keep-going.
+
+// What a block's messages say, and after how many of its rows.
+struct BlockMessage {
+  std::size_t rows_before{};
+  std::optional<std::string> error{};        ///< A bad object's message.
+  io::UnknownKeyWarning unknown_key{};       ///< Where there is no error: to decide.
+};
+
+// A block's rows, formatted, end to end, and its messages between them.
+struct AnalyzedBlock {
+  std::string rows{};
+  std::vector<std::size_t> row_ends{};
+  std::vector<BlockMessage> messages{};
+};
+
+// Analyses the objects of one block after another on a worker thread.
+class BlockAnalyzingVisitor : public io::ObjectVisitor {
+ public:
+  BlockAnalyzingVisitor(io::OutputFormat format, bool keep_going, double vertex_margin)
+      : format_(format), keep_going_(keep_going), vertex_margin_(vertex_margin) {}
+
+  void start(AnalyzedBlock& block) {
+    block.rows.clear();
+    block.row_ends.clear();
+    block.messages.clear();
+    block_ = &block;
+    writer_ = io::make_analysis_row_writer(format_, block.rows, keep_going_);
+  }
+
+  bool on_object(const ObjectDescription& object, std::string_view place) override {
+    const auto analysed = analyse(object, place, vertex_margin_);
+    if (const auto* error = std::get_if<io::RecordError>(&analysed)) return on_record_error(*error);
+    writer_->write(std::get<ObjectAnalysis>(analysed));
+    block_->row_ends.push_back(block_->rows.size());
+    return true;
+  }
+  bool on_record_error(const io::RecordError& error) override {
+    block_->messages.push_back({block_->row_ends.size(), error.message, {}});
+    // Without --keep-going the run stops here: nothing after it is read or written.
+    if (!keep_going_) return false;
+    writer_->write_error(error);
+    block_->row_ends.push_back(block_->rows.size());
+    return true;
+  }
+  void on_warning(std::string_view) override {}  // a block's warnings are undecided
+  void on_undecided_warning(const io::UnknownKeyWarning& warning) override {
+    block_->messages.push_back({block_->row_ends.size(), std::nullopt, warning});
+  }
+
+ private:
+  io::OutputFormat format_;
+  bool keep_going_;
+  double vertex_margin_;
+  AnalyzedBlock* block_{nullptr};
+  std::unique_ptr<io::AnalysisWriter> writer_{};
+};
+
+// On the writer thread: a block's rows and messages, as AnalyzingVisitor gives them.
+class BlockWriter {
+ public:
+  BlockWriter(io::AnalysisWriter& writer, io::OutputSink& sink, bool keep_going)
+      : writer_(writer), sink_(sink), keep_going_(keep_going),
+        warnings_([this](std::string_view message) {
+          sink_.flush();
+          print_warning(message);
+        }) {}
+
+  // False where the run stops: a bad object without --keep-going, or failed output.
+  bool write(const AnalyzedBlock& block) {
+    written_ = 0;
+    start_ = 0;
+    for (const BlockMessage& message : block.messages) {
+      if (!write_rows(block, message.rows_before)) return false;
+      if (message.error) {
+        had_bad_record_ = true;
+        sink_.flush();  // the rows before the bad one come out before its message
+        print_error(*message.error);
+        if (!keep_going_) return false;
+      } else {
+        warnings_.warn(message.unknown_key.key, message.unknown_key.place,
+                       message.unknown_key.message);
+      }
+    }
+    return write_rows(block, block.row_ends.size());
+  }
+  bool had_bad_record() const { return had_bad_record_; }
+
+ private:
+  // Row by row, so that failed output stops the run after the same row as on one thread.
+  bool write_rows(const AnalyzedBlock& block, std::size_t until) {
+    for (; written_ < until; ++written_) {
+      const std::size_t end = block.row_ends[written_];
+      writer_.write_formatted(std::string_view(block.rows).substr(start_, end - start_));
+      start_ = end;
+      if (sink_.failed()) return false;
+    }
+    return true;
+  }
+
+  io::AnalysisWriter& writer_;
+  io::OutputSink& sink_;
+  bool keep_going_;
+  io::UnknownKeyWarnings warnings_;
+  bool had_bad_record_{false};
+  std::size_t written_{0};
+  std::size_t start_{0};
+};
+
+struct ParallelRun {
+  io::ReadOutcome outcome{};
+  bool had_bad_record{false};
+};
+
+ParallelRun analyze_lines_in_parallel(const AnalyzeOptions& options, std::size_t threads,
+                                      const io::InputFile& input, io::AnalysisWriter& writer,
+                                      io::OutputSink& sink, io::OutputFormat format) {
+  // The reader waits for input without flushing: the writer thread owns the output, and
+  // flushes before it waits for the next block.
+  io::LineReader reader(input.fd());
+  io::LineBlockCutter cutter(reader);
+  BlockWriter block_writer(writer, sink, options.keep_going);
+  io::OrderedBlockStages<io::LineBlock, AnalyzedBlock> stages;
+  stages.read = [&cutter](io::LineBlock& block) { return cutter.next(block); };
+  stages.make_worker = [&options, &input, format]() {
+    auto visitor = std::make_shared<BlockAnalyzingVisitor>(format, options.keep_going,
+                                                           options.vertex_margin);
+    auto objects = std::make_shared<io::ObjectLineBlockReader>(input.name(), *visitor);
+    return std::function<void(const io::LineBlock&, AnalyzedBlock&)>(
+        [visitor, objects](const io::LineBlock& block, AnalyzedBlock& analyzed) {
+          visitor->start(analyzed);
+          objects->read(block);
+        });
+  };
+  stages.write = [&block_writer](AnalyzedBlock& block) { return block_writer.write(block); };
+  stages.before_waiting = [&sink] { sink.flush(); };
+  // Enough blocks in flight to keep every worker busy while the writer writes one.
+  const bool finished = io::run_ordered_blocks(threads, 4 * threads, stages);
+  ParallelRun run;
+  run.had_bad_record = block_writer.had_bad_record();
+  run.outcome = finished ? cutter.outcome(input.name()) : io::ReadOutcome{io::ReadOutcome::Kind::stopped, {}};
+  return run;
+}
 
 io::OutputFormat default_output_format(io::ObjectInputFormat format) {
   return format == io::ObjectInputFormat::json ? io::OutputFormat::json : io::OutputFormat::jsonl;
@@ -96,17 +262,28 @@ int run_analyze(const AnalyzeOptions& options) {
   if (target.open_failed()) return kFileError;
 
   io::OutputSink sink(target.fd());
-  // Flush before waiting for input, so a pipeline sees each row as soon as it is done.
-  io::LineReader reader(input.fd(), [&sink] { sink.flush(); });
   const auto writer = io::make_analysis_writer(format, sink, options.keep_going);
-  AnalyzingVisitor visitor(*writer, sink, options.keep_going, options.vertex_margin);
+  const std::size_t threads =
+      options.threads.value_or(std::max<std::size_t>(1, std::thread::hardware_concurrency()));
+  io::ReadOutcome outcome;
+  bool had_bad_record = false;
   writer->begin();
-  const io::ReadOutcome outcome = io::read_objects(reader, *input_format, input.name(), visitor);
+  if (threads > 1 && *input_format == io::ObjectInputFormat::jsonl) {
+    ParallelRun run = analyze_lines_in_parallel(options, threads, input, *writer, sink, format);
+    outcome = std::move(run.outcome);
+    had_bad_record = run.had_bad_record;
+  } else {
+    // Flush before waiting for input, so a pipeline sees each row as soon as it is done.
+    io::LineReader reader(input.fd(), [&sink] { sink.flush(); });
+    AnalyzingVisitor visitor(*writer, sink, options.keep_going, options.vertex_margin);
+    outcome = io::read_objects(reader, *input_format, input.name(), visitor);
+    had_bad_record = visitor.had_bad_record();
+  }
   writer->end();
 
   sink.flush();  // what was written comes out before any message about the input
-  int status = visitor.had_bad_record() ? kBadInputData : kSuccess;
-  bool complete = !visitor.had_bad_record() || options.keep_going;
+  int status = had_bad_record ? kBadInputData : kSuccess;
+  bool complete = !had_bad_record || options.keep_going;
   switch (outcome.kind) {
     case io::ReadOutcome::Kind::finished:
     case io::ReadOutcome::Kind::stopped:
@@ -155,6 +332,12 @@ Subcommand add_analyze_command(CLI::App& app) {
   command.add_flag("--keep-going", options->keep_going,
                    "Give a bad object an output row with outcome 'error' and go on (the exit "
                    "status is still 2)");
+  command.add_option("--threads", options->threads,
+                     "Analyse JSON Lines on N threads (default: one per core; 1 reads and "
+                     "writes each object in turn). Output and messages are the same for "
+                     "any N; rows still come out as soon as their block of input is done")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
+      ->type_name("N");
   command.footer(
       "Examples:\n"
       "  iglic analyze samples/objects.json --format text\n"
