@@ -22,12 +22,19 @@
 //
 // Comparisons inside the tree are exact in sign for edges farther apart than r, which is
 // all that the argument needs: any nearer pair is itself a finding.
+//
+// For a small polygon (up to kMostVerticesForAllPairs) the sweeps' trees cost more than
+// they save: every pair of edges is measured directly, with no allocation, and only where
+// some pair is found within reach do the sweeps run, so that the pair named in the error
+// is the one the sweeps name for any size.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <numeric>
 #include <set>
+#include <span>
 #include <utility>
 
 #include "iglic/core/polygon.h"
@@ -217,6 +224,21 @@ std::optional<EdgePair> nearby_vertices(const std::vector<PlanarPoint>& points,
   return std::nullopt;
 }
 
+// True where some two edges that are not consecutive come within `reach`: every pair
+// measured.
+bool any_edges_within_reach(std::span<const PlanarPoint> points, double reach) {
+  const std::size_t n = points.size();
+  const auto edge = [&points, n](std::size_t e) { return Segment{points[e], points[(e + 1) % n]}; };
+  for (std::size_t a = 0; a + 2 < n; ++a) {
+    const Segment first = edge(a);
+    // Edge n - 1 follows edge 0 round the boundary.
+    for (std::size_t b = a + 2; b < (a == 0 ? n - 1 : n); ++b) {
+      if (within_reach(first, edge(b), reach)) return true;
+    }
+  }
+  return false;
+}
+
 std::optional<EdgePair> nearby_edges(const std::vector<PlanarPoint>& points, double reach) {
   const std::vector<std::size_t> order = sweep_order(points);
   if (auto found = EdgeSweep(points, reach).run(order)) return found;
@@ -244,7 +266,16 @@ EdgesMeet meeting(const Polygon& polygon, EdgePair edges, double reach) {
 
 }  // namespace
 
-std::optional<PolygonError> polygon_error(const Polygon& polygon) {
+namespace {
+
+// Up to this many vertices every pair of edges is measured directly (see the file comment):
+// below it that beats the sweeps' trees (32 vertices: 464 pairs, mostly settled by their
+// bounding boxes).
+constexpr std::size_t kMostVerticesForAllPairs = 32;
+
+enum class EdgePairSearch { by_size, sweeps };
+
+std::optional<PolygonError> find_polygon_error(const Polygon& polygon, EdgePairSearch search) {
   const std::vector<PlanarPoint>& v = polygon.vertices;
   const std::size_t n = v.size();
   if (n < 3) return TooFewVertices{n};
@@ -259,8 +290,13 @@ std::optional<PolygonError> polygon_error(const Polygon& polygon) {
     if (length <= reach) return ZeroLengthEdge{i, length, reach};
   }
   // The remaining tests on coordinates scaled to the unit size (edges are longer than the
-  // reach, so the size is not zero), where squares neither overflow nor underflow.
-  std::vector<PlanarPoint> unit(n);
+  // reach, so the size is not zero), where squares neither overflow nor underflow. A small
+  // polygon's are kept on the stack.
+  std::array<PlanarPoint, kMostVerticesForAllPairs> small_unit;
+  std::vector<PlanarPoint> large_unit(n > kMostVerticesForAllPairs ? n : 0);
+  const std::span<PlanarPoint> unit = n > kMostVerticesForAllPairs
+                                          ? std::span<PlanarPoint>(large_unit)
+                                          : std::span<PlanarPoint>(small_unit.data(), n);
   const PlanarPoint corner{
       std::min_element(v.begin(), v.end(), [](PlanarPoint a, PlanarPoint b) { return a.x < b.x; })->x,
       std::min_element(v.begin(), v.end(), [](PlanarPoint a, PlanarPoint b) { return a.y < b.y; })->y};
@@ -270,21 +306,36 @@ std::optional<PolygonError> polygon_error(const Polygon& polygon) {
   constexpr double kSquaredReach = kOnBoundaryTolerance * kOnBoundaryTolerance;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t next = (i + 1) % n;
-    const Segment edge = edge_of(unit, i);
-    const Segment next_edge = edge_of(unit, next);
+    const Segment edge{unit[i], unit[next]};
+    const Segment next_edge{unit[next], unit[(next + 1) % n]};
     if (squared_distance(edge.start, next_edge) <= kSquaredReach ||
         squared_distance(next_edge.end, edge) <= kSquaredReach) {
       const auto [first, second] = std::minmax(i, next);
       return EdgesMeet{first, second, EdgeMeeting::fold_back, 0.0, reach};
     }
   }
-  if (const auto edges = nearby_edges(unit, kOnBoundaryTolerance)) {
-    return meeting(polygon, *edges, reach);
+  std::optional<EdgePair> edges;
+  if (n > kMostVerticesForAllPairs || search == EdgePairSearch::sweeps) {
+    if (large_unit.empty()) large_unit.assign(unit.begin(), unit.end());
+    edges = nearby_edges(large_unit, kOnBoundaryTolerance);
+  } else if (any_edges_within_reach(unit, kOnBoundaryTolerance)) {
+    edges = nearby_edges(std::vector<PlanarPoint>(unit.begin(), unit.end()), kOnBoundaryTolerance);
   }
+  if (edges) return meeting(polygon, *edges, reach);
   const double area = std::abs(signed_area(polygon));
   const double limit = kOnBoundaryTolerance * size * size;
   if (area <= limit) return ZeroArea{area, limit};
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<PolygonError> polygon_error(const Polygon& polygon) {
+  return find_polygon_error(polygon, EdgePairSearch::by_size);
+}
+
+std::optional<PolygonError> polygon_error_by_sweeps(const Polygon& polygon) {
+  return find_polygon_error(polygon, EdgePairSearch::sweeps);
 }
 
 }  // namespace iglic

@@ -181,16 +181,31 @@ TEST(PolygonError, RefusesTouchingWithinTheReachOnly) {
                                             {1, 1}, {0, 1}}})));
 }
 
+// The same error, field by field.
+bool same_error(const std::optional<PolygonError>& a, const std::optional<PolygonError>& b) {
+  if (!a || !b) return !a && !b;
+  if (a->index() != b->index()) return false;
+  if (const auto* meet = std::get_if<EdgesMeet>(&*a)) {
+    const EdgesMeet& other = std::get<EdgesMeet>(*b);
+    return meet->first_edge == other.first_edge && meet->second_edge == other.second_edge &&
+           meet->how == other.how && meet->distance == other.distance &&
+           meet->reach == other.reach;
+  }
+  return describe(*a) == describe(*b);
+}
+
 // The sweeps agree with checking every pair, on random polygons (most of which cross
 // themselves) and on star polygons with one vertex moved to within a few reaches of a
-// random edge, either side of the reach, in either orientation.
+// random edge, either side of the reach, in either orientation; and polygon_error, which
+// measures every pair of a small polygon directly, gives exactly the error the sweeps
+// give, on both sides of the size where it changes method.
 TEST(PolygonError, SweepsAgreeWithEveryPair) {
   std::mt19937_64 random(7);
   std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
-  std::uniform_int_distribution<std::size_t> count(4, 12);
+  std::uniform_int_distribution<std::size_t> count(4, 40);
   int simple = 0;
   int not_simple = 0;
-  for (int i = 0; i < 4000; ++i) {
+  for (int i = 0; i < 6000; ++i) {
     Polygon polygon;
     if (i % 2 == 0) {
       polygon.vertices.resize(count(random));
@@ -212,6 +227,8 @@ TEST(PolygonError, SweepsAgreeWithEveryPair) {
     }
     if (i % 3 == 0) polygon = reversed(polygon);
     const auto error = polygon_error(polygon);
+    ASSERT_TRUE(same_error(error, polygon_error_by_sweeps(polygon)))
+        << "polygon " << i << ": " << (error ? describe(*error) : "simple");
     if (error && !is<EdgesMeet>(error)) continue;
     const bool expected = simple_by_every_pair(polygon);
     ASSERT_EQ(!error, expected) << "polygon " << i << ": " << (error ? describe(*error) : "simple");

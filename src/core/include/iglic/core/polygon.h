@@ -144,8 +144,14 @@ using PolygonError =
 /// finite, every edge longer than the boundary reach, consecutive edges meeting only at
 /// their shared vertex, other edges farther apart than the reach, and an area above
 /// kOnBoundaryTolerance times the squared size. Runs in O(n log n): sweep lines
-/// (Shamos-Hoey) along x and along y, and a sweep over nearby vertex pairs.
+/// (Shamos-Hoey) along x and along y, and a sweep over nearby vertex pairs; a polygon of
+/// up to 32 vertices has every pair of edges measured instead, the sweeps running only to
+/// name the pair where some pair meets, so the answer is the same for any size.
 std::optional<PolygonError> polygon_error(const Polygon& polygon);
+
+/// polygon_error with the sweeps whatever the size: the independent check of the direct
+/// measure of small polygons.
+std::optional<PolygonError> polygon_error_by_sweeps(const Polygon& polygon);
 
 /// The error in one plain sentence, without a place ("edges 2 and 5 cross").
 std::string describe(const PolygonError& error);
