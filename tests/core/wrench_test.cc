@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "iglic/core/angles.h"
@@ -63,6 +64,37 @@ TEST(NullSpace, MatchesTheClosedFormsOnRandomGrasps) {
     ++compared;
   }
   EXPECT_GT(compared, 9000);
+}
+
+// The closed form for four contacts (the cofactor vector) spans the same line as the SVD,
+// to rounding, on random grasps and on random 3 x 4 matrices, and leaves a matrix of lower
+// rank to the SVD.
+TEST(NullSpace, ClosedFormAgreesWithTheSvd) {
+  RandomGrasps grasps;
+  std::mt19937_64 random(34);
+  std::uniform_real_distribution<double> entry(-2.0, 2.0);
+  for (int i = 0; i < 10000; ++i) {
+    Eigen::Matrix<double, 3, Eigen::Dynamic> w(3, 4);
+    if (i % 2 == 0) {
+      w = wrench_matrix(two_finger_contacts(grasps.next()));
+    } else {
+      for (Eigen::Index k = 0; k < w.size(); ++k) w(k) = entry(random);
+    }
+    const Eigen::MatrixXd closed = null_space_basis(w);
+    const Eigen::MatrixXd svd = null_space_basis_by_svd(w);
+    ASSERT_EQ(closed.cols(), svd.cols());
+    if (closed.cols() != 1) continue;
+    EXPECT_NEAR(closed.col(0).norm(), 1.0, 4 * std::numeric_limits<double>::epsilon());
+    // The same unit vector up to its sign: |n . m| = 1.
+    const double size = w.norm();
+    EXPECT_NEAR(std::abs(closed.col(0).dot(svd.col(0))), 1.0, 1e-12) << w;
+    EXPECT_LT((w * closed).norm(), 64 * std::numeric_limits<double>::epsilon() * size) << w;
+  }
+  Eigen::Matrix<double, 3, Eigen::Dynamic> rank_two(3, 4);
+  rank_two << 1, 0, 1, 2,
+              0, 1, 1, 3,
+              1, 1, 2, 5;
+  EXPECT_EQ(null_space_basis(rank_two).cols(), 2);
 }
 
 // Eq. (3)-(4): before the fingers push (c2 = 0) the support carries the weight as c30, c40.

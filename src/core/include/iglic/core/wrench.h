@@ -41,10 +41,15 @@ Eigen::Matrix<double, 3, Eigen::Dynamic> wrench_matrix(std::span<const PlanarCon
 /// as the contacts' moment arms).
 Eigen::Vector3d gravity_wrench(double weight_moment_arm);
 
-/// An orthonormal basis of the null space of W, one column per dimension, computed by a
-/// full singular value decomposition. Singular values at most kBoundaryTolerance times the
-/// largest count as zero.
+/// An orthonormal basis of the null space of W, one column per dimension. Singular values
+/// at most kBoundaryTolerance times the largest count as zero. Four contacts of full rank,
+/// the two-finger grasp's W, take the closed form, the cofactor vector (its sign is
+/// either); any other W, or one near rank-deficient, null_space_basis_by_svd.
 Eigen::MatrixXd null_space_basis(const Eigen::Matrix<double, 3, Eigen::Dynamic>& wrench);
+
+/// null_space_basis by a full singular value decomposition, whatever W: the independent
+/// check of the closed form.
+Eigen::MatrixXd null_space_basis_by_svd(const Eigen::Matrix<double, 3, Eigen::Dynamic>& wrench);
 
 /// The four contacts of a two-finger grasp in the units the ratio form uses, |t3| = 1:
 /// finger 1 (t1 = 0), finger 2 (t2 = ratio * t3), support contact 3 (t3 = -1) and support
