@@ -1,6 +1,7 @@
 #include "json_stream.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdint>
 #include <iterator>
 #include <utility>
@@ -32,6 +33,13 @@ void append_key_step(std::string& path, std::string_view key) {
   } else {
     path.append(1, '[').append(quote_for_message(key)).append(1, ']');
   }
+}
+
+// A count in decimal, without a temporary string.
+void append_decimal(std::string& text, std::size_t value) {
+  char digits[24];
+  const auto end = std::to_chars(digits, digits + sizeof digits, value).ptr;
+  text.append(digits, end);
 }
 
 std::string_view container_name(JsonContainer container) {
@@ -461,23 +469,34 @@ class ByteIterator {
 }  // namespace
 
 std::string JsonPosition::text() const {
-  std::string text(source_name);
-  // Before the first byte (an empty input) the place is line 1, column 1.
-  text.append(":").append(std::to_string(std::max<std::size_t>(line, 1)));
-  if (with_column) text.append(":").append(std::to_string(std::max<std::size_t>(column, 1)));
+  std::string text;
+  append_text(text);
   return text;
 }
 
+void JsonPosition::append_text(std::string& text) const {
+  // Before the first byte (an empty input) the place is line 1, column 1.
+  text.append(source_name).append(":");
+  append_decimal(text, std::max<std::size_t>(line, 1));
+  if (with_column) append_decimal(text.append(":"), std::max<std::size_t>(column, 1));
+}
+
 std::string JsonPath::text() const {
-  std::string text = "$";
+  std::string text;
+  append_text(text);
+  return text;
+}
+
+void JsonPath::append_text(std::string& text) const {
+  text.append("$");
   for (const JsonStep& step : steps_) {
     if (step.in_array) {
-      text.append("[").append(std::to_string(step.index)).append("]");
+      append_decimal(text.append("["), step.index);
+      text.append("]");
     } else {
       append_key_step(text, step.key);
     }
   }
-  return text;
 }
 
 void UnknownKeyWarnings::warn(std::string_view key, std::string_view place,

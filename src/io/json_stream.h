@@ -36,6 +36,8 @@ struct JsonPosition {
   bool with_column{};    ///< False in JSON Lines, whose messages name the line only.
   /// As messages name it: `grasps.json:4:18`, or `grasps.jsonl:4` in JSON Lines.
   std::string text() const;
+  /// Appends text() to `text`.
+  void append_text(std::string& text) const;
 };
 
 /// One step of a JSON path: a key of an object, or an index into an array.
@@ -65,6 +67,8 @@ class JsonPath {
   }
   /// The whole path as messages write it: `$.grasps[2].psi1`, `$["two words"]`.
   std::string text() const;
+  /// Appends text() to `text`.
+  void append_text(std::string& text) const;
 
  private:
   std::span<const JsonStep> steps_;

@@ -219,7 +219,10 @@ void ObjectJsonReader::finish_finger(const JsonPath& path, const JsonPosition& p
 }
 
 void ObjectJsonReader::end_record(const JsonPath& path, const JsonPosition&) {
-  place_ = record_position_.text() + ": " + path.text();
+  // Built in place: its memory is reused from record to record.
+  place_.clear();
+  record_position_.append_text(place_);
+  path.append_text(place_.append(": "));
   if (!polygon_) fail(place_, "missing polygon");
   if (!fingers_) fail(place_, "missing fingers");
 }

@@ -28,11 +28,18 @@ inline void append_csv_text(std::string& out, std::string_view text) {
 }
 
 // A JSON string. The readers only pass on valid UTF-8, so only quotes, backslashes and
-// control characters need escapes.
+// control characters need escapes; the runs between them are appended whole.
 inline void append_json_string(std::string& out, std::string_view text) {
+  const auto plain = [](char c) {
+    return c != '"' && c != '\\' && static_cast<unsigned char>(c) >= 0x20;
+  };
   out += '"';
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
+  auto run = text.begin();
+  while (true) {
+    const auto special = std::find_if_not(run, text.end(), plain);
+    out.append(run, special);
+    if (special == text.end()) break;
+    const char c = *special;
     switch (c) {
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;
@@ -40,13 +47,10 @@ inline void append_json_string(std::string& out, std::string_view text) {
       case '\r': out += "\\r"; break;
       case '\t': out += "\\t"; break;
       default:
-        if (byte < 0x20) {
-          out += "\\u00";
-          append_hex_digits(out, byte);
-        } else {
-          out += c;
-        }
+        out += "\\u00";
+        append_hex_digits(out, static_cast<unsigned char>(c));
     }
+    run = special + 1;
   }
   out += '"';
 }
