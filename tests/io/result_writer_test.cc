@@ -6,9 +6,24 @@
 #include <nlohmann/json.hpp>
 
 #include "iglic/core/liftability.h"
+#include "text_escapes.h"
 
 namespace iglic::io {
 namespace {
+
+// A JSON string escapes quotes, backslashes and every control character, passes other
+// bytes (UTF-8 included) through in runs, and reads back as the same text.
+TEST(JsonString, EscapesWhatJsonRequiresAndReadsBack) {
+  const std::string text = std::string("plain \"quoted\" back\\slash \n\r\t\x01\x1f end \xC3\xA9") +
+                           std::string(1, '\0') + "\x7f";
+  std::string out;
+  append_json_string(out, text);
+  EXPECT_EQ(out, "\"plain \\\"quoted\\\" back\\\\slash \\n\\r\\t\\u0001\\u001f end \xC3\xA9\\u0000\x7f\"");
+  EXPECT_EQ(nlohmann::json::parse(out).get<std::string>(), text);
+  out.clear();
+  append_json_string(out, "");
+  EXPECT_EQ(out, "\"\"");
+}
 
 constexpr double kPi = std::numbers::pi;
 
