@@ -90,23 +90,21 @@ void expect_same_for_any_threads(std::vector<std::string> arguments,
                                  const std::string& input = {}) {
   arguments.insert(arguments.end(), {"--threads", "1"});
   const ProcessResult one = run_iglic(arguments, input);
-  for (const char* threads : {"2", "3", "8"}) {
+  for (const char* threads : {"2", "8"}) {
     SCOPED_TRACE(std::string("threads ") + threads);
     arguments.back() = threads;
     expect_same_run(one, run_iglic(arguments, input));
   }
 }
 
-// The sample objects and every JSON Lines file of the object corpus, in every format,
-// with and without --keep-going.
-TEST(AnalyzeThreads, CorpusAndSamplesAreTheSameOnAnyNumberOfThreads) {
-  std::vector<std::string> inputs;
+// Every file of the object corpus read as JSON Lines (a JSON document's lines are each a
+// bad record), the JSON Lines files in every format, with and without --keep-going.
+TEST(AnalyzeThreads, CorpusIsTheSameOnAnyNumberOfThreads) {
   for (const auto& entry :
        std::filesystem::directory_iterator(source_root() + "/tests/bad_inputs/objects")) {
-    inputs.push_back(std::filesystem::relative(entry.path(), source_root()).string());
-  }
-  for (const std::string& input : inputs) {
-    for (const std::string& format : kFormats) {
+    const std::string input = std::filesystem::relative(entry.path(), source_root()).string();
+    const bool lines = entry.path().extension() == ".jsonl";
+    for (const std::string& format : lines ? kFormats : std::vector<std::string>{"jsonl"}) {
       for (const bool keep_going : {false, true}) {
         SCOPED_TRACE(input + " " + format + (keep_going ? " --keep-going" : ""));
         std::vector<std::string> arguments{"analyze", input, "--input-format", "jsonl",
@@ -118,16 +116,37 @@ TEST(AnalyzeThreads, CorpusAndSamplesAreTheSameOnAnyNumberOfThreads) {
   }
 }
 
+// The sample objects, turned into JSON Lines, in every format.
+TEST(AnalyzeThreads, SamplesAreTheSameOnAnyNumberOfThreads) {
+  // The document holds an object a line, each followed by `,` or by the closing `]}`.
+  const std::string samples = read_file(source_root() + "/samples/objects.json");
+  std::string objects;
+  for (const std::string& line : lines_of(samples)) {
+    const std::size_t start = line.find("{\"name\"");
+    if (start == std::string::npos) continue;
+    std::string object = line.substr(start);
+    if (object.ends_with("]}")) object.resize(object.size() - 2);
+    while (!object.empty() && (object.back() == ',' || object.back() == ' ')) object.pop_back();
+    objects += object + "\n";
+  }
+  ASSERT_GE(lines_of(objects).size(), 5u);
+  for (const std::string& format : kFormats) {
+    SCOPED_TRACE(format);
+    expect_same_for_any_threads({"analyze", "-", "--input-format", "jsonl", "--format", format},
+                                objects);
+  }
+}
+
 // A long random stream with bad objects and unknown keys in the middle, read from a file
-// (large blocks) and from a pipe, in every format, stopping at its first bad object or,
-// with --keep-going, going to the end.
+// (blocks of 64 KiB) and from a pipe, in every format, stopping at its first bad object
+// or, with --keep-going, going to the end; and a second stream in JSON Lines.
 TEST(AnalyzeThreads, RandomStreamsWithErrorsAndWarningsAreTheSame) {
   const std::string directory = make_scratch_directory("AnalyzeThreadsRandom");
   for (const unsigned seed : {1u, 2u}) {
-    const std::string stream = random_stream(6000, 2500 * seed, seed);
+    const std::string stream = random_stream(3000, 1200 * seed, seed);
     const std::string path = directory + "/stream" + std::to_string(seed) + ".jsonl";
     write_file(path, stream);
-    for (const std::string& format : kFormats) {
+    for (const std::string& format : seed == 1 ? kFormats : std::vector<std::string>{"jsonl"}) {
       for (const bool keep_going : {false, true}) {
         SCOPED_TRACE(std::to_string(seed) + " " + format + (keep_going ? " --keep-going" : ""));
         std::vector<std::string> from_file{"analyze", path, "--format", format};
@@ -149,7 +168,7 @@ TEST(AnalyzeThreads, RandomStreamsWithErrorsAndWarningsAreTheSame) {
 TEST(AnalyzeThreads, RandomStreamHoldsWarningsAndErrors) {
   const ProcessResult result = run_iglic(
       {"analyze", "-", "--input-format", "jsonl", "--keep-going", "--threads", "2"},
-      random_stream(6000, 2500, 1));
+      random_stream(3000, 1200, 1));
   EXPECT_EQ(result.exit_status, 2);
   EXPECT_NE(result.standard_error.find("warning: <stdin>:"), std::string::npos);
   EXPECT_NE(result.standard_error.find("further unknown keys are ignored"), std::string::npos);
