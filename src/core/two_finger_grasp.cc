@@ -74,11 +74,19 @@ TwoFingerAnalysis analyze_two_fingers(const PlacedObject& object, std::size_t a,
       {kHalfPi, grasp.t3 / unit},
       {kHalfPi, moment_arm(object.contact_4, kHalfPi, q) / unit},
   }};
-  const Eigen::MatrixXd basis = null_space_basis(wrench_matrix(contacts));
   // With cos psi1 != 0 and t3 != 0, fingers 1 and the support span the plane's wrenches,
-  // so W has rank 3 and the null space is the line of Eq. (3).
-  assert(basis.cols() == 1);
-  const Eigen::VectorXd direction = basis.col(0) / basis(1, 0);  // scaled to c2 = 1
+  // so W has rank 3 and the null space is the line of Eq. (3): in closed form, or by the
+  // SVD where W is too near a lower rank for the closed form to tell.
+  const Eigen::Matrix<double, 3, 4> wrench = four_contact_wrench_matrix(contacts);
+  Eigen::Vector4d null_vector;
+  if (const auto closed = full_rank_null_vector(wrench)) {
+    null_vector = *closed;
+  } else {
+    const Eigen::MatrixXd basis = null_space_basis_by_svd(wrench);
+    assert(basis.cols() == 1);
+    null_vector = basis.col(0);
+  }
+  const Eigen::Vector4d direction = null_vector / null_vector(1);  // scaled to c2 = 1
   grasp.n21 = direction(0);
   grasp.n23 = direction(2);
   grasp.n24 = direction(3);

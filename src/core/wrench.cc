@@ -30,8 +30,6 @@ Eigen::Vector3d gravity_wrench(double weight_moment_arm) {
   return {0.0, -1.0, weight_moment_arm};
 }
 
-namespace {
-
 // The null space of a 3 x 4 W of full rank: the cofactor vector, entry i = (-1)^i times the
 // determinant of W without column i (expanding det [r; W] along a row r shows that
 // W n = 0), of unit length. Its length is the product of W's singular values
@@ -52,7 +50,15 @@ std::optional<Eigen::Vector4d> full_rank_null_vector(const Eigen::Matrix<double,
   return Eigen::Vector4d(cofactors / length);
 }
 
-}  // namespace
+Eigen::Matrix<double, 3, 4> four_contact_wrench_matrix(std::span<const PlanarContact, 4> contacts) {
+  Eigen::Matrix<double, 3, 4> wrench;
+  for (Eigen::Index i = 0; i < 4; ++i) {
+    const PlanarContact& contact = contacts[static_cast<std::size_t>(i)];
+    wrench.col(i) << std::cos(contact.normal_angle), std::sin(contact.normal_angle),
+        contact.moment_arm;
+  }
+  return wrench;
+}
 
 Eigen::MatrixXd null_space_basis(const Eigen::Matrix<double, 3, Eigen::Dynamic>& wrench) {
   if (wrench.cols() == 4) {

@@ -9,6 +9,7 @@
 // from object geometry and three-finger grasps use it directly.
 
 #include <array>
+#include <optional>
 #include <span>
 
 #include <Eigen/Core>
@@ -36,6 +37,9 @@ double moment_arm(PlanarPoint point, double normal_angle, PlanarPoint summing_po
 /// The wrench matrix of Eq. (1): one column (n_x, n_y, t) per contact.
 Eigen::Matrix<double, 3, Eigen::Dynamic> wrench_matrix(std::span<const PlanarContact> contacts);
 
+/// The wrench matrix of four contacts, fixed in size, for the two-finger grasp.
+Eigen::Matrix<double, 3, 4> four_contact_wrench_matrix(std::span<const PlanarContact, 4> contacts);
+
 /// The external wrench w of Eq. (1) for the object's weight, in units of mg: force
 /// (0, -1) whose moment arm about q is `weight_moment_arm` (t_g, in the same length units
 /// as the contacts' moment arms).
@@ -46,6 +50,11 @@ Eigen::Vector3d gravity_wrench(double weight_moment_arm);
 /// the two-finger grasp's W, take the closed form, the cofactor vector (its sign is
 /// either); any other W, or one near rank-deficient, null_space_basis_by_svd.
 Eigen::MatrixXd null_space_basis(const Eigen::Matrix<double, 3, Eigen::Dynamic>& wrench);
+
+/// The null space of a 3 x 4 W of full rank in closed form: the cofactor vector (entry i
+/// is (-1)^i det of W without column i), of unit length. Empty where its length does not
+/// prove the rank (|n| > kBoundaryTolerance |W|_F^3), for the SVD to decide.
+std::optional<Eigen::Vector4d> full_rank_null_vector(const Eigen::Matrix<double, 3, 4>& wrench);
 
 /// null_space_basis by a full singular value decomposition, whatever W: the independent
 /// check of the closed form.
