@@ -1,5 +1,6 @@
 #include "iglic/io/analysis_writer.h"
 
+#include <array>
 #include <string>
 #include <string_view>
 
@@ -238,13 +239,25 @@ void append_json_value(std::string& out, const AnalysisValue& value) {
   }
 }
 
+// What goes before each field's value: `{"name":` for the first, `,"<name>":` after it,
+// made once (and immutable after, so threads share them).
+const std::array<std::string, kAnalysisFields.size()>& json_field_prefixes() {
+  static const std::array<std::string, kAnalysisFields.size()> prefixes = [] {
+    std::array<std::string, kAnalysisFields.size()> made;
+    for (std::size_t i = 0; i < made.size(); ++i) {
+      made[i].append(i == 0 ? "{\"" : ",\"").append(kAnalysisFields[i].name).append("\":");
+    }
+    return made;
+  }();
+  return prefixes;
+}
+
 // The row as a JSON object, still open: a key per field.
 void append_json_fields(std::string& out, const auto& row) {
-  bool first = true;
-  for (const AnalysisField& field : kAnalysisFields) {
-    out.append(first ? "{\"" : ",\"").append(field.name).append("\":");
-    first = false;
-    append_json_value(out, row.value(field));
+  const auto& prefixes = json_field_prefixes();
+  for (std::size_t i = 0; i < kAnalysisFields.size(); ++i) {
+    out.append(prefixes[i]);
+    append_json_value(out, row.value(kAnalysisFields[i]));
   }
 }
 
