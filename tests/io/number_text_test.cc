@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
 #include <numbers>
 
@@ -87,6 +88,25 @@ TEST(AppendNumber, RoundTripsExactly) {
   std::string text;
   append_number(text, 0.7);
   EXPECT_EQ(text, "0.7");
+}
+
+// Whole numbers take a shortcut; it writes what std::to_chars' shortest form writes, for
+// every whole number up to 10^5 in size and either side of that bound, and for -0.
+TEST(AppendNumber, WholeNumbersAsTheShortestForm) {
+  const auto shortest = [](double value) {
+    char buffer[32];
+    return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr);
+  };
+  for (int i = -100010; i <= 100010; ++i) {
+    std::string text;
+    append_number(text, i);
+    ASSERT_EQ(text, shortest(i));
+  }
+  for (const double value : {-0.0, 0.0, 99999.5, -99999.5, 1e5, 1e6, 0.5, -1.5}) {
+    std::string text;
+    append_number(text, value);
+    EXPECT_EQ(text, shortest(value));
+  }
 }
 
 }  // namespace
