@@ -102,14 +102,10 @@ class StreamHandler : public nlohmann::json_sax<Json> {
 
   bool null() override { return on_scalar({JsonScalar::Kind::null}); }
   bool boolean(bool) override { return on_scalar({JsonScalar::Kind::boolean}); }
-  bool number_integer(number_integer_t value) override {
-    const std::string text = std::to_string(value);
-    return on_scalar({JsonScalar::Kind::number, static_cast<double>(value), text});
-  }
-  bool number_unsigned(number_unsigned_t value) override {
-    const std::string text = std::to_string(value);
-    return on_scalar({JsonScalar::Kind::number, static_cast<double>(value), text});
-  }
+  // An integer's text, for readers that quote it, written on the stack: inputs are full
+  // of small integers.
+  bool number_integer(number_integer_t value) override { return on_integer(value); }
+  bool number_unsigned(number_unsigned_t value) override { return on_integer(value); }
   bool number_float(number_float_t value, const string_t& text) override {
     return on_scalar({JsonScalar::Kind::number, value, text});
   }
@@ -181,6 +177,14 @@ class StreamHandler : public nlohmann::json_sax<Json> {
   }
 
  private:
+  template <class Integer>
+  bool on_integer(Integer value) {
+    char digits[24];
+    const char* end = std::to_chars(digits, digits + sizeof digits, value).ptr;
+    const std::string_view text(digits, static_cast<std::size_t>(end - digits));
+    return on_scalar({JsonScalar::Kind::number, static_cast<double>(value), text});
+  }
+
   // Whose values a frame holds.
   enum class Owner { document, setting, records, record };
 
