@@ -229,7 +229,8 @@ ParallelRun analyze_lines_in_parallel(const AnalyzeOptions& options, std::size_t
   const bool finished = io::run_ordered_blocks(threads, 4 * threads, stages);
   ParallelRun run;
   run.had_bad_record = block_writer.had_bad_record();
-  run.outcome = finished ? cutter.outcome(input.name()) : io::ReadOutcome{io::ReadOutcome::Kind::stopped, {}};
+  run.outcome = finished ? cutter.outcome(input.name())
+                         : io::ReadOutcome{io::ReadOutcome::Kind::stopped, {}};
   return run;
 }
 

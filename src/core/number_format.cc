@@ -17,7 +17,8 @@ void append_number(std::string& out, double value) {
     const auto whole = static_cast<int>(value);
     if (static_cast<double>(whole) == value) {
       std::array<char, 8> digits{};
-      out.append(digits.data(), std::to_chars(digits.data(), digits.data() + digits.size(), whole).ptr);
+      const auto result = std::to_chars(digits.data(), digits.data() + digits.size(), whole);
+      out.append(digits.data(), result.ptr);
       return;
     }
   }
