@@ -1,6 +1,9 @@
 #include "analyze_command.h"
 
+#include <poll.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -207,8 +210,19 @@ ParallelRun analyze_lines_in_parallel(const AnalyzeOptions& options, std::size_t
                                       const io::InputFile& input, io::AnalysisWriter& writer,
                                       io::OutputSink& sink, io::OutputFormat format) {
   // The reader waits for input without flushing: the writer thread owns the output, and
-  // flushes before it waits for the next block.
+  // flushes before it waits for the next block. Once the writer has stopped the run (a bad
+  // object, failed output), the reader stops waiting for a pipe that has nothing more yet,
+  // so the run ends as promptly as on one thread.
+  std::atomic<bool> stopped{false};
   io::LineReader reader(input.fd());
+  reader.set_wait([&stopped, fd = input.fd()] {
+    pollfd readable{fd, POLLIN, 0};
+    constexpr int kCheckEveryMilliseconds = 20;
+    while (!stopped.load()) {
+      if (::poll(&readable, 1, kCheckEveryMilliseconds) != 0) return !stopped.load();
+    }
+    return false;
+  });
   io::LineBlockCutter cutter(reader);
   BlockWriter block_writer(writer, sink, options.keep_going);
   io::OrderedBlockStages<io::LineBlock, AnalyzedBlock> stages;
@@ -223,7 +237,11 @@ ParallelRun analyze_lines_in_parallel(const AnalyzeOptions& options, std::size_t
           objects->read(block);
         });
   };
-  stages.write = [&block_writer](AnalyzedBlock& block) { return block_writer.write(block); };
+  stages.write = [&block_writer, &stopped](AnalyzedBlock& block) {
+    if (block_writer.write(block)) return true;
+    stopped = true;
+    return false;
+  };
   stages.before_waiting = [&sink] { sink.flush(); };
   // Enough blocks in flight to keep every worker busy while the writer writes one.
   const bool finished = io::run_ordered_blocks(threads, 4 * threads, stages);

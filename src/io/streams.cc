@@ -32,6 +32,10 @@ bool LineReader::fill() {
     buffer_.resize(buffer_.size() * 2);
   }
   if (before_waiting_) before_waiting_();
+  if (until_readable_ && !until_readable_()) {
+    at_end_ = true;
+    return false;
+  }
   while (true) {
     const ssize_t count = ::read(fd_, buffer_.data() + end_, buffer_.size() - end_);
     if (count > 0) {

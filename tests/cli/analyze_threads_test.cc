@@ -197,6 +197,23 @@ TEST(AnalyzeThreads, RowsComeOutWhileTheInputIsStillOpen) {
   EXPECT_EQ(process.wait().exit_status, 0);
 }
 
+// The first bad object ends the run at once, as on one thread, while its input is still
+// open: iglic closes its output (and exits) without waiting for more input.
+TEST(AnalyzeThreads, BadObjectEndsTheRunWhileTheInputIsStillOpen) {
+  for (const char* threads : {"1", "2"}) {
+    SCOPED_TRACE(threads);
+    IglicProcess process({"analyze", "-", "--input-format", "jsonl", "--threads", threads}, {});
+    ASSERT_TRUE(process.write_input(squares(3) + "[1]\n"));
+    for (int i = 0; i < 3; ++i) ASSERT_TRUE(process.read_output_line().has_value());
+    EXPECT_FALSE(process.read_output_line().has_value());  // the end of output, not a hang
+    const ProcessResult result = process.wait();
+    EXPECT_EQ(result.exit_status, 2);
+    EXPECT_EQ(result.standard_error,
+              "iglic: <stdin>:4: expected a planar object {\"polygon\": [[x, y], ...], "
+              "\"fingers\": [...]}, found an array\n");
+  }
+}
+
 // A reader that goes away ends the run quietly with status 0, as on one thread.
 TEST(AnalyzeThreads, ClosedPipeEndsQuietly) {
   IglicProcess process({"analyze", "-", "--input-format", "jsonl", "--threads", "2"}, {});

@@ -9,6 +9,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace iglic::io {
 
@@ -22,6 +23,14 @@ class LineReader {
   /// `fd` stays owned by the caller. `before_waiting` runs before each read(2), the only
   /// place the reader can block.
   explicit LineReader(int fd, std::function<void()> before_waiting = {});
+
+  /// Where reading may have to end before the input does (the run stops on another
+  /// thread): `until_readable` runs after before_waiting and before each read(2), and
+  /// returns false to end reading there, as if at the end of the input. It may wait, as
+  /// poll(2) does, for the descriptor to be readable.
+  void set_wait(std::function<bool()> until_readable) {
+    until_readable_ = std::move(until_readable);
+  }
 
   enum class Status { line, end, too_long, read_error };
 
@@ -64,6 +73,7 @@ class LineReader {
 
   int fd_;
   std::function<void()> before_waiting_;
+  std::function<bool()> until_readable_{};
   std::string buffer_;
   std::size_t begin_{0};
   std::size_t end_{0};
