@@ -51,6 +51,7 @@ iglic_add_test(io_tests
           io/number_text_test.cc
           io/grasp_reader_test.cc
           io/object_reader_test.cc
+          io/ordered_blocks_test.cc
           io/grasp_record_reader_test.cc
           io/json_stream_test.cc
           io/record_fields_test.cc
@@ -74,6 +75,7 @@ iglic_add_test(render_tests
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 iglic_add_test(cli_tests
   SOURCES cli/analyze_command_test.cc
+          cli/analyze_threads_test.cc
           cli/bad_input_corpus_test.cc
           cli/classify_command_test.cc
           cli/object_corpus_test.cc

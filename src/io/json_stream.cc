@@ -1,6 +1,7 @@
 #include "json_stream.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdint>
 #include <iterator>
 #include <utility>
@@ -34,6 +35,13 @@ void append_key_step(std::string& path, std::string_view key) {
   }
 }
 
+// A count in decimal, without a temporary string.
+void append_decimal(std::string& text, std::size_t value) {
+  char digits[24];
+  const auto end = std::to_chars(digits, digits + sizeof digits, value).ptr;
+  text.append(digits, end);
+}
+
 std::string_view container_name(JsonContainer container) {
   return container == JsonContainer::object ? "an object" : "an array";
 }
@@ -58,7 +66,9 @@ class StreamHandler : public nlohmann::json_sax<Json> {
  public:
   enum class Mode { document, lines };
 
-  StreamHandler(Mode mode, LineReader& reader, std::string_view source_name,
+  // `reader` is where a document's positions come from; JSON Lines number their lines
+  // themselves (start_line), and may come from a block of lines without a reader.
+  StreamHandler(Mode mode, LineReader* reader, std::string_view source_name,
                 JsonRecordReader& records)
       : mode_(mode), reader_(reader), source_name_(source_name), records_(records),
         record_depth_(mode == Mode::document ? 2 : 0) {}
@@ -78,8 +88,9 @@ class StreamHandler : public nlohmann::json_sax<Json> {
   // records array's, nor a setting's.
   void allow_one_record() { one_record_allowed_ = true; }
 
-  // For JSON Lines: prepares for the next line.
-  void start_line() {
+  // For JSON Lines: prepares for the line numbered `line_number`.
+  void start_line(std::size_t line_number) {
+    line_number_ = line_number;
     depth_ = 0;
     skip_depth_ = 0;
     key_value_expected_ = false;
@@ -91,14 +102,10 @@ class StreamHandler : public nlohmann::json_sax<Json> {
 
   bool null() override { return on_scalar({JsonScalar::Kind::null}); }
   bool boolean(bool) override { return on_scalar({JsonScalar::Kind::boolean}); }
-  bool number_integer(number_integer_t value) override {
-    const std::string text = std::to_string(value);
-    return on_scalar({JsonScalar::Kind::number, static_cast<double>(value), text});
-  }
-  bool number_unsigned(number_unsigned_t value) override {
-    const std::string text = std::to_string(value);
-    return on_scalar({JsonScalar::Kind::number, static_cast<double>(value), text});
-  }
+  // An integer's text, for readers that quote it, written on the stack: inputs are full
+  // of small integers.
+  bool number_integer(number_integer_t value) override { return on_integer(value); }
+  bool number_unsigned(number_unsigned_t value) override { return on_integer(value); }
   bool number_float(number_float_t value, const string_t& text) override {
     return on_scalar({JsonScalar::Kind::number, value, text});
   }
@@ -170,6 +177,14 @@ class StreamHandler : public nlohmann::json_sax<Json> {
   }
 
  private:
+  template <class Integer>
+  bool on_integer(Integer value) {
+    char digits[24];
+    const char* end = std::to_chars(digits, digits + sizeof digits, value).ptr;
+    const std::string_view text(digits, static_cast<std::size_t>(end - digits));
+    return on_scalar({JsonScalar::Kind::number, static_cast<double>(value), text});
+  }
+
   // Whose values a frame holds.
   enum class Owner { document, setting, records, record };
 
@@ -207,8 +222,8 @@ class StreamHandler : public nlohmann::json_sax<Json> {
   };
 
   JsonPosition current_position() const {
-    if (mode_ == Mode::lines) return {source_name_, reader_.line_number(), 0, false};
-    return {source_name_, reader_.line_number(), reader_.column(), true};
+    if (mode_ == Mode::lines) return {source_name_, line_number_, 0, false};
+    return {source_name_, reader_->line_number(), reader_->column(), true};
   }
 
   // The path of the value being read, whole or, for a reader, from `root_depth` on.
@@ -254,7 +269,7 @@ class StreamHandler : public nlohmann::json_sax<Json> {
       return become_record(frame);
     }
     if (!known) {
-      warnings_->warn("$." + std::string(key), position,
+      warnings_->warn("$." + std::string(key), position.text(),
                       "ignoring unknown key " + path().text() + " (known: " + document_keys_ +
                           ")");
       skip_next_value_ = true;
@@ -394,7 +409,8 @@ class StreamHandler : public nlohmann::json_sax<Json> {
   }
 
   Mode mode_;
-  LineReader& reader_;
+  LineReader* reader_;
+  std::size_t line_number_{0};  // in JSON Lines
   std::string_view source_name_;
   JsonRecordReader& records_;
   std::string_view records_key_{};
@@ -457,35 +473,53 @@ class ByteIterator {
 }  // namespace
 
 std::string JsonPosition::text() const {
-  std::string text(source_name);
-  // Before the first byte (an empty input) the place is line 1, column 1.
-  text.append(":").append(std::to_string(std::max<std::size_t>(line, 1)));
-  if (with_column) text.append(":").append(std::to_string(std::max<std::size_t>(column, 1)));
+  std::string text;
+  append_text(text);
   return text;
 }
 
+void JsonPosition::append_text(std::string& text) const {
+  // Before the first byte (an empty input) the place is line 1, column 1.
+  text.append(source_name).append(":");
+  append_decimal(text, std::max<std::size_t>(line, 1));
+  if (with_column) append_decimal(text.append(":"), std::max<std::size_t>(column, 1));
+}
+
 std::string JsonPath::text() const {
-  std::string text = "$";
+  std::string text;
+  append_text(text);
+  return text;
+}
+
+void JsonPath::append_text(std::string& text) const {
+  text.append("$");
   for (const JsonStep& step : steps_) {
     if (step.in_array) {
-      text.append("[").append(std::to_string(step.index)).append("]");
+      append_decimal(text.append("["), step.index);
+      text.append("]");
     } else {
       append_key_step(text, step.key);
     }
   }
-  return text;
 }
 
-void UnknownKeyWarnings::warn(std::string_view key, const JsonPosition& position,
-                              const std::string& message) {
+void UnknownKeyWarnings::warn(std::string_view key, std::string_view place,
+                              std::string_view message) {
   constexpr std::size_t kMostWarnings = 20;
+  if (pass_on_) {
+    // Undecided: only a key's first warning can be given, so only that one is passed on.
+    if (warned_.contains(key)) return;
+    warned_.emplace(key);
+    pass_on_({std::string(key), std::string(place), std::string(message)});
+    return;
+  }
   if (warned_.size() > kMostWarnings || warned_.contains(key)) return;
   warned_.emplace(key);
   if (warned_.size() > kMostWarnings) {
-    warn_(position.text() + ": further unknown keys are ignored without a warning");
+    warn_(std::string(place) + ": further unknown keys are ignored without a warning");
     return;
   }
-  warn_(position.text() + ": " + message);
+  warn_(std::string(place).append(": ").append(message));
 }
 
 void JsonRecordReader::end_container(JsonContainer, const JsonPath&, const JsonPosition&) {}
@@ -523,7 +557,7 @@ class NoSettings final : public JsonSettingsReader {
 ReadOutcome read_json_document(LineReader& reader, std::string_view source_name,
                                std::string_view records_key, JsonRecordReader& records,
                                JsonSettingsReader& settings, UnknownKeyWarnings& warnings) {
-  StreamHandler handler(StreamHandler::Mode::document, reader, source_name, records);
+  StreamHandler handler(StreamHandler::Mode::document, &reader, source_name, records);
   handler.read_document(records_key, settings, warnings);
   const bool complete = Json::sax_parse(ByteIterator(reader), ByteIterator(), &handler);
   return document_outcome(handler, complete, reader, source_name, records_key);
@@ -532,7 +566,7 @@ ReadOutcome read_json_document(LineReader& reader, std::string_view source_name,
 ReadOutcome read_json_records_or_record(LineReader& reader, std::string_view source_name,
                                         std::string_view records_key, JsonRecordReader& records,
                                         UnknownKeyWarnings& warnings) {
-  StreamHandler handler(StreamHandler::Mode::document, reader, source_name, records);
+  StreamHandler handler(StreamHandler::Mode::document, &reader, source_name, records);
   NoSettings settings;
   handler.read_document(records_key, settings, warnings);
   handler.allow_one_record();
@@ -540,22 +574,58 @@ ReadOutcome read_json_records_or_record(LineReader& reader, std::string_view sou
   return document_outcome(handler, complete, reader, source_name, records_key);
 }
 
+namespace {
+
+// One line of JSON Lines, not blank. A line that is not a JSON object is one bad record;
+// the next line starts afresh. Returns false where the reader stops.
+bool read_json_line(StreamHandler& handler, JsonRecordReader& records, std::string_view line,
+                    std::size_t line_number) {
+  handler.start_line(line_number);
+  return Json::sax_parse(line.begin(), line.end(), &handler)
+             ? records.hand_over()
+             : records.hand_over_unreadable(handler.invalid_message());
+}
+
+}  // namespace
+
 ReadOutcome read_json_lines(LineReader& reader, std::string_view source_name,
                             JsonRecordReader& records) {
-  StreamHandler handler(StreamHandler::Mode::lines, reader, source_name, records);
+  StreamHandler handler(StreamHandler::Mode::lines, nullptr, source_name, records);
   std::string_view line;
   LineReader::Status status;
   while ((status = reader.next_line(line)) == LineReader::Status::line) {
     if (is_blank(line)) continue;
-    handler.start_line();
-    // A line that is not a JSON object is one bad record; the next line starts afresh.
-    const bool keep_reading = Json::sax_parse(line.begin(), line.end(), &handler)
-                                  ? records.hand_over()
-                                  : records.hand_over_unreadable(handler.invalid_message());
-    if (!keep_reading) return {ReadOutcome::Kind::stopped, {}};
+    if (!read_json_line(handler, records, line, reader.line_number())) {
+      return {ReadOutcome::Kind::stopped, {}};
+    }
   }
   if (status != LineReader::Status::end) return line_failure(reader, status, source_name);
   return {};
+}
+
+class JsonLineBlockReader::Handler : public StreamHandler {
+ public:
+  using StreamHandler::StreamHandler;
+};
+
+JsonLineBlockReader::JsonLineBlockReader(std::string_view source_name, JsonRecordReader& records)
+    : records_(records),
+      handler_(std::make_unique<Handler>(StreamHandler::Mode::lines, nullptr, source_name,
+                                         records)) {}
+
+JsonLineBlockReader::~JsonLineBlockReader() = default;
+
+bool JsonLineBlockReader::read(const LineBlock& block) {
+  std::string_view rest = block.text;
+  std::size_t line_number = block.first_line;
+  while (!rest.empty()) {
+    const std::size_t end = rest.find('\n');
+    const std::string_view line = rest.substr(0, end);
+    rest.remove_prefix(end == std::string_view::npos ? rest.size() : end + 1);
+    if (!is_blank(line) && !read_json_line(*handler_, records_, line, line_number)) return false;
+    ++line_number;
+  }
+  return true;
 }
 
 }  // namespace iglic::io

@@ -5,9 +5,11 @@
 // full disk instead of dying of SIGPIPE or losing data silently.
 
 #include <cstddef>
+#include <cstring>
 #include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace iglic::io {
 
@@ -21,6 +23,14 @@ class LineReader {
   /// `fd` stays owned by the caller. `before_waiting` runs before each read(2), the only
   /// place the reader can block.
   explicit LineReader(int fd, std::function<void()> before_waiting = {});
+
+  /// Where reading may have to end before the input does (the run stops on another
+  /// thread): `until_readable` runs after before_waiting and before each read(2), and
+  /// returns false to end reading there, as if at the end of the input. It may wait, as
+  /// poll(2) does, for the descriptor to be readable.
+  void set_wait(std::function<bool()> until_readable) {
+    until_readable_ = std::move(until_readable);
+  }
 
   enum class Status { line, end, too_long, read_error };
 
@@ -43,6 +53,12 @@ class LineReader {
     return byte;
   }
 
+  /// True when the next line is whole in the buffer, so that next_line returns it without
+  /// reading (and so without waiting for input).
+  bool has_whole_line() const {
+    return started_ && std::memchr(buffer_.data() + begin_, '\n', end_ - begin_) != nullptr;
+  }
+
   /// 1-based number of the line last returned (or the line next_byte() is in).
   std::size_t line_number() const { return line_number_; }
   /// 1-based column of the byte next_byte() last returned.
@@ -57,6 +73,7 @@ class LineReader {
 
   int fd_;
   std::function<void()> before_waiting_;
+  std::function<bool()> until_readable_{};
   std::string buffer_;
   std::size_t begin_{0};
   std::size_t end_{0};
