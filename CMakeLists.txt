@@ -86,7 +86,10 @@ add_library(iglic_io STATIC
   src/io/grasp_reader.cc
   src/io/grasp_record_reader.cc
   src/io/input_lines.cc
+  src/io/json_document.cc
+  src/io/json_lines.cc
   src/io/json_stream.cc
+  src/io/json_stream_handler.cc
   src/io/line_blocks.cc
   src/io/number_text.cc
   src/io/object_record_reader.cc
