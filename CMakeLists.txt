@@ -112,6 +112,8 @@ add_library(iglic_render STATIC
   src/render/chart_painter.cc
   src/render/chart_renderer.cc
   src/render/diagram_symbols.cc
+  src/render/object_diagram_drawing.cc
+  src/render/object_diagram_labels.cc
   src/render/object_diagram_painter.cc
   src/render/object_diagram_renderer.cc
   src/render/style.cc
