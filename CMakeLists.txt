@@ -70,6 +70,7 @@ add_library(iglic_figure STATIC
   src/figure/chart_figure.cc
   src/figure/object_diagram.cc
   src/figure/object_diagram_geometry.cc
+  src/figure/object_diagram_layout.cc
 )
 target_include_directories(iglic_figure PUBLIC src/figure/include PRIVATE src/figure)
 target_link_libraries(iglic_figure PUBLIC iglic_core PRIVATE iglic_figure_guard iglic_warnings)
