@@ -42,6 +42,17 @@ constexpr double kCompactPage = 300;
 constexpr double kCompactCaptionShare = 0.2;
 constexpr double kCompactPadding = 14;
 
+// Whether a page puts the panel under the caption (see kPortraitAspect).
+bool is_portrait(const PageOptions& page) { return page.height > kPortraitAspect * page.width; }
+
+// The chart's square in the panel: on a portrait page half the width, beside the key;
+// otherwise kPanelShare of the width.
+double chart_side_for(const PageOptions& page, bool portrait) {
+  return portrait ? std::clamp(0.5 * (page.width - 2 * kMargin - kPanelGap), kNarrowestPanel,
+                               kWidestPanel)
+                  : std::clamp(kPanelShare * page.width, kNarrowestPanel, kWidestPanel);
+}
+
 }  // namespace
 
 PageLayout ObjectDiagramPainter::draw() {
@@ -68,13 +79,12 @@ void ObjectDiagramPainter::lay_out_page() {
   with_panel_ = diagram_.chart && panel_fits(top);
   compact_ = std::min(page_.width, page_.height) < kCompactPage;
   const double padding = compact_ ? kCompactPadding : kDiagramPadding;
-  portrait_ = with_panel_ && page_.height > kPortraitAspect * page_.width;
+  portrait_ = with_panel_ && is_portrait(page_);
   if (portrait_) {
-    chart_side_ = std::clamp(0.5 * (page_.width - 2 * kMargin - kPanelGap), kNarrowestPanel,
-                             kWidestPanel);
+    chart_side_ = chart_side_for(page_, true);
     below = kPanelGap + chart_side_ + kInsetExtraHeight;
   } else if (with_panel_) {
-    chart_side_ = std::clamp(kPanelShare * page_.width, kNarrowestPanel, kWidestPanel);
+    chart_side_ = chart_side_for(page_, false);
     panel_ = {page_.width - kMargin - chart_side_, top, page_.width - kMargin,
               page_.height - kMargin};
     right = panel_.x0 - kPanelGap;
@@ -112,13 +122,12 @@ void ObjectDiagramPainter::lay_out_page() {
 }
 
 bool ObjectDiagramPainter::panel_fits(double top) const {
-  if (page_.height > kPortraitAspect * page_.width) {
-    const double side = std::clamp(0.5 * (page_.width - 2 * kMargin - kPanelGap),
-                                   kNarrowestPanel, kWidestPanel);
+  if (is_portrait(page_)) {
+    const double side = chart_side_for(page_, true);
     return page_.height - kMargin - top - (kPanelGap + side + kInsetExtraHeight) >=
            kShortestDrawing + kMostCaptionShare * (page_.height - kMargin - top);
   }
-  const double side = std::clamp(kPanelShare * page_.width, kNarrowestPanel, kWidestPanel);
+  const double side = chart_side_for(page_, false);
   return page_.width - 2 * kMargin - side - kPanelGap >= kNarrowestDrawing;
 }
 
