@@ -141,7 +141,9 @@ double ObjectDiagramPainter::caption_height(double width, double top) {
   };
   add(diagram_.motion.caption, compact_ ? kNoteFont : kCaptionFont, true, kText,
       compact_ ? kNoteLine : kCaptionLine, kSymbolRoom);
-  if (diagram_.multi_finger) add(diagram_.multi_finger->answer, kNoteFont, false, kText, kNoteLine, 0);
+  if (diagram_.multi_finger) {
+    add(diagram_.multi_finger->answer, kNoteFont, false, kText, kNoteLine, 0);
+  }
   const double most =
       (compact_ ? kCompactCaptionShare : kMostCaptionShare) * (page_.height - kMargin - top);
   const auto height = [&] {
@@ -243,7 +245,9 @@ PageLayout paint_object_diagram(Canvas& canvas, const figure::ObjectDiagram& dia
     for (std::size_t i = first; i < placed->size(); ++i) {
       PlacedDiagramLabel& label = (*placed)[i];
       label.box = enlarged(label.box);
-      for (PagePoint* p : {&label.leader_from, &label.leader_to}) *p = {p->x * enlarge, p->y * enlarge};
+      for (PagePoint* p : {&label.leader_from, &label.leader_to}) {
+        *p = {p->x * enlarge, p->y * enlarge};
+      }
     }
   }
   return layout;
