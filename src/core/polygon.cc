@@ -23,11 +23,20 @@ double cross_product(PlanarPoint origin, PlanarPoint a, PlanarPoint b) {
 SegmentPoint nearest_point_on_segment(const Segment& segment, PlanarPoint point) {
   const double dx = segment.end.x - segment.start.x;
   const double dy = segment.end.y - segment.start.y;
-  const double squared_length = dx * dx + dy * dy;
   double at = 0.0;
-  if (squared_length > 0.0) {
-    at = ((point.x - segment.start.x) * dx + (point.y - segment.start.y) * dy) / squared_length;
-    at = std::clamp(at, 0.0, 1.0);
+  const double size = std::max(std::abs(dx), std::abs(dy));
+  if (size > 0.0) {
+    // The projection in units of the power of two nearest below the segment's size: the
+    // squares stay near 1, so that a segment 1e155 long (whose squared length overflows)
+    // or 1e-155 long (whose squared length underflows) projects like any other, and, the
+    // division by a power of two being exact, every other segment exactly as before.
+    const double unit = std::ldexp(1.0, std::ilogb(size));
+    const double ux = dx / unit;
+    const double uy = dy / unit;
+    at = ((point.x - segment.start.x) / unit * ux + (point.y - segment.start.y) / unit * uy) /
+         (ux * ux + uy * uy);
+    // A point so far away that its offset overflows gives NaN: nearest at the start.
+    at = std::isnan(at) ? 0.0 : std::clamp(at, 0.0, 1.0);
   }
   // The ends exactly, not start + 1 * (end - start), which may miss the end by rounding.
   const PlanarPoint nearest = at == 0.0   ? segment.start
@@ -142,17 +151,26 @@ std::vector<PlanarPoint> convex_hull(const Polygon& polygon) {
   std::sort(points.begin(), points.end(),
             [](PlanarPoint a, PlanarPoint b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   // Andrew's monotone chain: the lower hull left to right, then the upper right to left,
-  // dropping every point that does not turn left (so none on a hull edge).
+  // dropping every point that does not turn left (so none on a hull edge). The turns are
+  // measured in the polygon's own power-of-two unit, as its area is, so that their
+  // products neither underflow (every turn reading as straight) nor overflow.
+  const double size_of_polygon = bounding_size(polygon);
+  const double unit = size_of_polygon > 0.0 && std::isfinite(size_of_polygon)
+                          ? std::ldexp(1.0, std::ilogb(size_of_polygon))
+                          : 1.0;
+  const auto not_left = [unit](PlanarPoint origin, PlanarPoint a, PlanarPoint b) {
+    return ((a.x - origin.x) / unit) * ((b.y - origin.y) / unit) -
+               ((a.y - origin.y) / unit) * ((b.x - origin.x) / unit) <=
+           0.0;
+  };
   std::vector<PlanarPoint> hull(2 * points.size());
   std::size_t size = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    while (size >= 2 && cross_product(hull[size - 2], hull[size - 1], points[i]) <= 0.0) --size;
+    while (size >= 2 && not_left(hull[size - 2], hull[size - 1], points[i])) --size;
     hull[size++] = points[i];
   }
   for (std::size_t i = points.size() - 1, lower = size + 1; i-- > 0;) {
-    while (size >= lower && cross_product(hull[size - 2], hull[size - 1], points[i]) <= 0.0) {
-      --size;
-    }
+    while (size >= lower && not_left(hull[size - 2], hull[size - 1], points[i])) --size;
     hull[size++] = points[i];
   }
   hull.resize(size - 1);  // the last point is the first again

@@ -91,6 +91,27 @@ TEST(Polygon, AnyScaleKeepsAreaOrientationAndCentroid) {
   }
 }
 
+// Nearest points and the convex hull hold at any scale too: at 2^+-520 a segment's squared
+// length overflows or underflows a double, and so do the hull's turn products.
+TEST(Polygon, AnyScaleKeepsNearestPointsAndTheHull) {
+  for (const int exponent : {-1000, -520, 0, 520, 1000}) {
+    const auto scaled = [exponent](PlanarPoint p) {
+      return PlanarPoint{std::ldexp(p.x, exponent), std::ldexp(p.y, exponent)};
+    };
+    const SegmentPoint on_side =
+        nearest_point_on_segment({scaled({3, 0}), scaled({3, 2})}, scaled({3, 0.5}));
+    EXPECT_EQ(on_side.at, 0.25) << "2^" << exponent;
+    EXPECT_EQ(on_side.distance, 0.0) << "2^" << exponent;
+    Polygon u{{{0, 0}, {4, 0}, {4, 3}, {3, 3}, {3, 1.5}, {1, 1.5}, {1, 3}, {0, 3}}};
+    for (PlanarPoint& p : u.vertices) p = scaled(p);
+    EXPECT_EQ(convex_hull(u).size(), 4U) << "2^" << exponent;
+    EXPECT_EQ(depth_inside_hull(convex_hull(u), scaled({4, 1})), 0.0) << "2^" << exponent;
+    EXPECT_NEAR(std::ldexp(depth_inside_hull(convex_hull(u), scaled({2, 1.5})), -exponent), 1.5,
+                kExact)
+        << "2^" << exponent;
+  }
+}
+
 // The bounding size is the bounding box's diagonal: 5 for a 3 by 4 box.
 TEST(Polygon, BoundingSizeIsTheDiagonal) {
   EXPECT_DOUBLE_EQ(bounding_size({{{0, 0}, {3, 0}, {3, 4}}}), 5.0);
