@@ -303,20 +303,9 @@ int run_analyze(const AnalyzeOptions& options) {
   sink.flush();  // what was written comes out before any message about the input
   int status = had_bad_record ? kBadInputData : kSuccess;
   bool complete = !had_bad_record || options.keep_going;
-  switch (outcome.kind) {
-    case io::ReadOutcome::Kind::finished:
-    case io::ReadOutcome::Kind::stopped:
-      break;
-    case io::ReadOutcome::Kind::invalid:
-      print_error(outcome.message);
-      status = kBadInputData;
-      complete = false;
-      break;
-    case io::ReadOutcome::Kind::unreadable:
-      print_error(outcome.message);
-      status = kFileError;
-      complete = false;
-      break;
+  if (const auto failure = report_read_failure(outcome)) {
+    status = *failure;
+    complete = false;
   }
   return target.finish(sink, complete, status);
 }

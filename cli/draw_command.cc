@@ -129,17 +129,7 @@ int run_draw(const DrawOptions& options) {
   ChoosingVisitor visitor(options.object);
   io::LineReader reader(input.fd());
   const io::ReadOutcome outcome = io::read_objects(reader, *input_format, input.name(), visitor);
-  switch (outcome.kind) {
-    case io::ReadOutcome::Kind::finished:
-    case io::ReadOutcome::Kind::stopped:
-      break;
-    case io::ReadOutcome::Kind::invalid:
-      print_error(outcome.message);
-      return kBadInputData;
-    case io::ReadOutcome::Kind::unreadable:
-      print_error(outcome.message);
-      return kFileError;
-  }
+  if (const auto failure = report_read_failure(outcome)) return *failure;
   // Returning before target.finish leaves an existing output file as it was.
   if (visitor.had_bad_record()) return kBadInputData;
   if (visitor.count() == 0) {

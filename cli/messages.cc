@@ -10,4 +10,19 @@ void print_warning(std::string_view message) {
   std::cerr << "iglic: warning: " << message << '\n';
 }
 
+std::optional<ExitStatus> report_read_failure(const io::ReadOutcome& outcome) {
+  switch (outcome.kind) {
+    case io::ReadOutcome::Kind::finished:
+    case io::ReadOutcome::Kind::stopped:
+      return std::nullopt;
+    case io::ReadOutcome::Kind::invalid:
+      print_error(outcome.message);
+      return kBadInputData;
+    case io::ReadOutcome::Kind::unreadable:
+      print_error(outcome.message);
+      return kFileError;
+  }
+  return std::nullopt;
+}
+
 }  // namespace iglic::cli

@@ -2,11 +2,20 @@
 // Messages to standard error, in the one form every subcommand uses: "iglic: ..." and
 // "iglic: warning: ...", one line each.
 
+#include <optional>
 #include <string_view>
+
+#include "exit_status.h"
+#include "iglic/io/grasp_reader.h"
 
 namespace iglic::cli {
 
 void print_error(std::string_view message);
 void print_warning(std::string_view message);
+
+/// Where a read ended on an input that is malformed as a whole or cannot be read: prints
+/// its message and gives the exit status (kBadInputData or kFileError). Nothing for a read
+/// that finished or that the visitor stopped.
+std::optional<ExitStatus> report_read_failure(const io::ReadOutcome& outcome);
 
 }  // namespace iglic::cli

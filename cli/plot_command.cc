@@ -157,17 +157,7 @@ int run_plot(const PlotOptions& options) {
   } else {
     outcome = io::read_grasps(reader, *input_format, input.name(), visitor);
   }
-  switch (outcome.kind) {
-    case io::ReadOutcome::Kind::finished:
-    case io::ReadOutcome::Kind::stopped:
-      break;
-    case io::ReadOutcome::Kind::invalid:
-      print_error(outcome.message);
-      return kBadInputData;
-    case io::ReadOutcome::Kind::unreadable:
-      print_error(outcome.message);
-      return kFileError;
-  }
+  if (const auto failure = report_read_failure(outcome)) return *failure;
   // As classify: a bad record stops the run and leaves the output alone, unless
   // --keep-going, which draws the good records and still ends with status 2.
   if (visitor.had_bad_record() && !options.keep_going) return kBadInputData;
