@@ -392,10 +392,14 @@ std::vector<Label> Canvas::labels_around(const std::string& text, double x, doub
         const double angle = direction + sign * turn * kPi / 8;
         const double ux = std::cos(angle);
         const double uy = -std::sin(angle);
-        // The centre of a box whose nearest side is `gap + farther` from the point.
-        const double reach =
-            gap + farther + 0.5 * width * std::abs(ux) + 0.5 * height * std::abs(uy);
-        labels.push_back(label_centred_on(text, x + reach * ux, y + reach * uy, colour));
+        // The box's nearest point `gap + farther` from the point in this direction: the
+        // box slides along it, to one side past the diagonals and centred straight on.
+        // Centring it on a line through the point instead would swing a wide box back over
+        // the point at the diagonals, onto whatever the point lies on.
+        const double reach = gap + farther;
+        const auto side = [](double u) { return std::clamp(u * std::sqrt(2.0), -1.0, 1.0); };
+        labels.push_back(label_centred_on(text, x + reach * ux + 0.5 * width * side(ux),
+                                          y + reach * uy + 0.5 * height * side(uy), colour));
       }
     }
   }

@@ -221,6 +221,38 @@ std::vector<PlacedDiagramLabel> placed_labels(const figure::ObjectDiagram& diagr
   return placed;
 }
 
+// A short name that fits beside its contact is shown in full, "finger 1 (top)", not cut
+// to "finger 1": on a tilted block whose fingers push across its slanting sides, and in a
+// U whose fingers sit in and beside its slot.
+TEST(RenderObjectDiagram, ShortFingerNamesAreShownInFull) {
+  const ObjectDescription tilt{"tilt",
+                               {{{0, 0}, {4, 1}, {3, 4}, {-1, 3}}},
+                               std::nullopt,
+                               std::size_t{1},
+                               {{EdgePosition{2, 0.5}, "top", std::nullopt},
+                                {EdgePosition{0, 0.5}, "bottom", std::nullopt}}};
+  const ObjectDescription slot{"U",
+                               {{{0, 0}, {5, 0}, {5, 4}, {4, 4}, {4, 1}, {1, 1}, {1, 4}, {0, 4}}},
+                               std::nullopt,
+                               std::nullopt,
+                               {{EdgePosition{3, 0.5}, "in", std::nullopt},
+                                {EdgePosition{7, 0.3}, "out", std::nullopt},
+                                {EdgePosition{5, 0.7}, "", std::nullopt}}};
+  for (const ObjectDescription& object : {tilt, slot}) {
+    const figure::ObjectDiagram diagram = diagram_of(object);
+    PageLayout layout;
+    const std::vector<PlacedDiagramLabel> placed = placed_labels(diagram, page_of(800, 600), layout);
+    for (const std::string& expected :
+         object.name == "tilt"
+             ? std::vector<std::string>{"finger 1 (top)", "finger 2 (bottom)"}
+             : std::vector<std::string>{"finger 0 (in)", "finger 1 (out)", "finger 2"}) {
+      const bool shown = std::any_of(placed.begin(), placed.end(),
+                                     [&](const auto& label) { return label.text == expected; });
+      EXPECT_TRUE(shown) << object.name << ": " << expected;
+    }
+  }
+}
+
 // Boxes of half-width `half` along the page segment from a to b, every 2 units.
 void sample_segment(std::vector<Box>& boxes, double ax, double ay, double bx, double by,
                     double half) {
