@@ -8,6 +8,10 @@
 #include "iglic/core/angles.h"
 
 namespace iglic::render {
+namespace {
+// The gap between a key's columns.
+constexpr double kLegendColumnGap = 12;
+}  // namespace
 
 bool overlaps(const Box& a, const Box& b) {
   return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
@@ -426,8 +430,27 @@ void Canvas::show_labels(std::span<const Label> labels) {
 // ---- legend panel -----------------------------------------------------------------------
 
 LegendPanel::LegendPanel(Canvas& canvas, const Box& column, double bottom,
-                         std::vector<Box>& labels)
-    : canvas_(canvas), column_(column), bottom_(bottom), labels_(labels), line_(column.y0 + 4) {}
+                         std::vector<Box>& labels, std::size_t columns)
+    : canvas_(canvas),
+      column_(column),
+      bottom_(bottom),
+      labels_(labels),
+      line_(column.y0 + 4),
+      columns_(std::max<std::size_t>(1, columns)),
+      width_((column.x1 - column.x0 - kLegendColumnGap * static_cast<double>(columns_ - 1)) /
+             static_cast<double>(columns_)),
+      left_(column.x0),
+      entries_top_(column.y0 + 4),
+      lowest_(column.y0 + 4) {}
+
+bool LegendPanel::next_column() {
+  if (current_ + 1 >= columns_) return false;
+  lowest_ = std::max(lowest_, line_);
+  ++current_;
+  left_ = column_.x0 + static_cast<double>(current_) * (width_ + kLegendColumnGap);
+  line_ = entries_top_;
+  return true;
+}
 
 bool LegendPanel::heading(const std::string& text) {
   canvas_.use_font(kLegendFont, true);
@@ -436,21 +459,25 @@ bool LegendPanel::heading(const std::string& text) {
   labels_.push_back(canvas_.show_text(canvas_.fitted(text, column_.x1 - column_.x0), column_.x0,
                                       line_, 0.0, kText));
   line_ += 7;
+  entries_top_ = line_;
   return true;
 }
 
 void LegendPanel::entry(const std::string& name, const std::string& description,
                         const Symbol& symbol) {
-  if (!room_for(description.empty() ? 16 : 30)) {
+  const double height = description.empty() ? 16 : 30;
+  if (!room_for(height) && !(next_column() && room_for(height))) {
     truncated_ = true;
+    left_out_.push_back(name);
     return;
   }
+  shown_.push_back(name);
   // The symbol in a column of its own at the left, the text beside it.
-  const double text_left = column_.x0 + 24;
-  const double text_room = column_.x1 - column_.x0 - 24;
+  const double text_left = left_ + 24;
+  const double text_room = width_ - 24;
   canvas_.use_font(kLegendFont);
   line_ += 12;
-  if (symbol) symbol(column_.x0 + 10, line_ - 4);
+  if (symbol) symbol(left_ + 10, line_ - 4);
   labels_.push_back(
       canvas_.show_text(canvas_.fitted(name, text_room), text_left, line_, 0.0, kText));
   if (!description.empty()) {
@@ -467,9 +494,10 @@ void LegendPanel::finish() {
     canvas_.use_font(kLegendDescriptionFont);
     line_ += 12;
     labels_.push_back(
-        canvas_.show_text("(more than fits here)", column_.x0, line_, 0.0, kQuietText));
+        canvas_.show_text("(more than fits here)", left_, line_, 0.0, kQuietText));
   }
-  labels_.push_back({column_.x0, column_.y0, column_.x1, line_ + 4});
+  lowest_ = std::max(lowest_, line_);
+  labels_.push_back({column_.x0, column_.y0, column_.x1, lowest_ + 4});
 }
 
 }  // namespace iglic::render

@@ -182,8 +182,10 @@ class LegendPanel {
   /// Draws a sample (a marker, a line, a swatch) centred on (x, y).
   using Symbol = std::function<void(double x, double y)>;
 
-  /// A panel from the top of `column`, as wide as it, down to `bottom` at most.
-  LegendPanel(Canvas& canvas, const Box& column, double bottom, std::vector<Box>& labels);
+  /// A panel from the top of `column`, as wide as it, down to `bottom` at most; with more
+  /// than one column, the entries that find no room in one go on at the top of the next.
+  LegendPanel(Canvas& canvas, const Box& column, double bottom, std::vector<Box>& labels,
+              std::size_t columns = 1);
 
   /// Starts a section headed `text`; false, drawing nothing, if it has no room.
   bool heading(const std::string& text);
@@ -194,15 +196,29 @@ class LegendPanel {
   /// room, and adds the whole panel's box to the labels, since its symbols are drawn too.
   void finish();
 
+  /// The entries' names as shown, and those left out for want of room.
+  const std::vector<std::string>& shown() const { return shown_; }
+  const std::vector<std::string>& left_out() const { return left_out_; }
+
  private:
   bool room_for(double height) const { return line_ + height <= bottom_; }
+  // Moves to the top of the next column, if there is one.
+  bool next_column();
 
   Canvas& canvas_;
   Box column_;
   double bottom_;
   std::vector<Box>& labels_;
   double line_;
+  std::size_t columns_;
+  std::size_t current_{0};
+  double width_;          // of one column
+  double left_;           // the current column's left edge
+  double entries_top_;    // where a column's entries start, under the heading
+  double lowest_;         // the lowest line of any column so far
   bool truncated_{};
+  std::vector<std::string> shown_;
+  std::vector<std::string> left_out_;
 };
 
 }  // namespace iglic::render

@@ -67,7 +67,8 @@ Rgb diagram_motion_colour(const figure::ObjectDiagram& diagram) {
   return diagram.motion.outcome ? outcome_colour(*diagram.motion.outcome) : kQuietText;
 }
 
-void draw_diagram_key(Canvas& canvas, LegendPanel& key, const figure::ObjectDiagram& diagram) {
+void draw_diagram_key(Canvas& canvas, LegendPanel& key, const figure::ObjectDiagram& diagram,
+                      bool with_chart) {
   const bool sized = std::any_of(diagram.fingers.begin(), diagram.fingers.end(),
                                  [](const figure::DiagramFinger& f) { return f.force_size; });
   const char* const scale = !sized                           ? "direction only"
@@ -101,7 +102,7 @@ void draw_diagram_key(Canvas& canvas, LegendPanel& key, const figure::ObjectDiag
       canvas.draw_arrow({x - 10, y}, {x + 10, y}, kMotionArrow, diagram_motion_colour(diagram));
     });
   }
-  if (diagram.chart && !diagram.chart->markers.empty()) {
+  if (with_chart && diagram.chart && !diagram.chart->markers.empty()) {
     // Pairs of fingers may fare differently: each outcome among them has its marker in the
     // key, in the legend's order, and their curves C a neutral sample.
     std::vector<Outcome> outcomes;

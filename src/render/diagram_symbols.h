@@ -23,7 +23,8 @@ Rgb diagram_motion_colour(const figure::ObjectDiagram& diagram);
 
 /// The key's entries for what `diagram` draws: forces, lines of action, the support
 /// contacts' fates that occur, a warned contact's ring, the motion, and the chart's P and C
-/// where it has a P.
-void draw_diagram_key(Canvas& canvas, LegendPanel& key, const figure::ObjectDiagram& diagram);
+/// where it has a P and `with_chart`, the chart being drawn.
+void draw_diagram_key(Canvas& canvas, LegendPanel& key, const figure::ObjectDiagram& diagram,
+                      bool with_chart = true);
 
 }  // namespace iglic::render

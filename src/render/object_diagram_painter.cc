@@ -3,6 +3,8 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,11 @@ constexpr double kShortestDrawing = 120;
 constexpr double kCompactPage = 300;
 constexpr double kCompactCaptionShare = 0.2;
 constexpr double kCompactPadding = 14;
+// The key's columns where it goes beside the chart or across a portrait page: their width,
+// the gap between them (as LegendPanel's), and how many at most.
+constexpr double kKeyColumnWidth = 150;
+constexpr double kKeyColumnGap = 12;
+constexpr std::size_t kMostKeyColumns = 3;
 
 // Whether a page puts the panel under the caption (see kPortraitAspect).
 bool is_portrait(const PageOptions& page) { return page.height > kPortraitAspect * page.width; }
@@ -85,9 +92,7 @@ void ObjectDiagramPainter::lay_out_page() {
     below = kPanelGap + chart_side_ + kInsetExtraHeight;
   } else if (with_panel_) {
     chart_side_ = chart_side_for(page_, false);
-    panel_ = {page_.width - kMargin - chart_side_, top, page_.width - kMargin,
-              page_.height - kMargin};
-    right = panel_.x0 - kPanelGap;
+    right = lay_out_side_panel(top) - kPanelGap;
   }
   const double caption = caption_height(right - kMargin, top);
   const double bottom = page_.height - kMargin - below - caption;
@@ -116,9 +121,54 @@ void ObjectDiagramPainter::lay_out_page() {
   area_.y1 = layout_.frame.y1 + padding;
   if (portrait_) {
     const double panel_top = area_.y1 + caption + kPanelGap;
-    panel_ = {kMargin, panel_top, page_.width - kMargin,
-              std::min(page_.height - kMargin, panel_top + chart_side_ + kInsetExtraHeight)};
+    // Down to the page's foot: the key beside the chart may run below it.
+    panel_ = {kMargin, panel_top, page_.width - kMargin, page_.height - kMargin};
   }
+}
+
+double ObjectDiagramPainter::lay_out_side_panel(double top) {
+  const double bottom = page_.height - kMargin;
+  const double right = page_.width - kMargin;
+  // The chart above its key.
+  panel_ = {right - chart_side_, top, right, bottom};
+  chart_box_ = {panel_.x0, top, right, std::min(bottom, top + chart_side_ + kInsetExtraHeight)};
+  key_box_ = {panel_.x0, chart_box_.y1 + 8, right, bottom};
+  if (key_fits(key_box_, 1)) return panel_.x0;
+  // The key beside the chart, in columns, the chart as large as the page's height allows;
+  // the object keeps at least kNarrowestDrawing.
+  const double side = std::min(chart_side_, bottom - top - kInsetExtraHeight);
+  if (side >= kNarrowestPanel) {
+    for (std::size_t columns = 1; columns <= kMostKeyColumns; ++columns) {
+      const double key_width = static_cast<double>(columns) * kKeyColumnWidth +
+                               static_cast<double>(columns - 1) * kKeyColumnGap;
+      const double width = side + kPanelGap + key_width;
+      if (page_.width - 2 * kMargin - width - kPanelGap < kNarrowestDrawing) break;
+      const Box key{right - key_width, top, right, bottom};
+      if (!key_fits(key, columns)) continue;
+      chart_side_ = side;
+      panel_ = {right - width, top, right, bottom};
+      chart_box_ = {panel_.x0, top, panel_.x0 + side, top + side + kInsetExtraHeight};
+      key_box_ = key;
+      key_columns_ = columns;
+      key_beside_ = true;
+      return panel_.x0;
+    }
+  }
+  // The key alone: what the drawing shows is explained before the chart is shown.
+  chart_shown_ = false;
+  key_box_ = {panel_.x0, top, right, bottom};
+  return panel_.x0;
+}
+
+bool ObjectDiagramPainter::key_fits(const Box& region, std::size_t columns) {
+  // Drawn into a group that is thrown away: only where the entries would go counts.
+  cairo_push_group(cairo_);
+  std::vector<Box> drawn;
+  LegendPanel key(canvas_, region, region.y1, drawn, columns);
+  const bool headed = key.heading("Key");
+  if (headed) draw_diagram_key(canvas_, key, diagram_, chart_shown_);
+  cairo_pattern_destroy(cairo_pop_group(cairo_));
+  return headed && key.left_out().empty();
 }
 
 bool ObjectDiagramPainter::panel_fits(double top) const {
@@ -201,31 +251,69 @@ void ObjectDiagramPainter::draw_caption() {
 }
 
 void ObjectDiagramPainter::draw_panel() {
-  const Box chart{panel_.x0, panel_.y0, panel_.x0 + chart_side_,
-                  std::min(panel_.y1, panel_.y0 + chart_side_ + kInsetExtraHeight)};
-  const Box inset = paint_chart_inset(canvas_, *diagram_.chart, chart);
-  layout_.labels.push_back(inset);
-  const Box column = portrait_ ? Box{std::max(chart.x1, inset.x1) + kPanelGap, panel_.y0,
-                                     panel_.x1, panel_.y1}
-                               : Box{panel_.x0, inset.y1 + 8, panel_.x1, panel_.y1};
+  Box column = key_box_;
+  if (portrait_) {
+    const Box chart{panel_.x0, panel_.y0, panel_.x0 + chart_side_,
+                    std::min(panel_.y1, panel_.y0 + chart_side_ + kInsetExtraHeight)};
+    const Box inset = paint_chart_inset(canvas_, *diagram_.chart, chart);
+    layout_.labels.push_back(inset);
+    column = {std::max(chart.x1, inset.x1) + kPanelGap, panel_.y0, panel_.x1, panel_.y1};
+    // Too narrow or short beside the chart: under it, across the page, in columns.
+    if (!key_fits(column, 1)) {
+      const Box under{panel_.x0, inset.y1 + 8, panel_.x1, panel_.y1};
+      const auto columns = static_cast<std::size_t>(std::clamp(
+          std::floor((under.x1 - under.x0 + kKeyColumnGap) / (kKeyColumnWidth + kKeyColumnGap)),
+          1.0, static_cast<double>(kMostKeyColumns)));
+      if (key_fits(under, columns)) {
+        column = under;
+        key_columns_ = columns;
+      }
+    }
+  } else if (chart_shown_) {
+    const Box inset = paint_chart_inset(canvas_, *diagram_.chart, chart_box_);
+    layout_.labels.push_back(inset);
+    if (!key_beside_) column.y0 = inset.y1 + 8;
+  }
+  // The chart's note, or where the chart is left out a line that says so, in what the key
+  // leaves: as many lines as fit, the last saying so where some do not.
+  const std::string note =
+      chart_shown_ ? diagram_.chart_note : "The chart does not fit on this page.";
   double top = column.y0;
-  if (!diagram_.chart_note.empty()) {
+  if (!note.empty()) {
     canvas_.use_font(kNoteFont);
-    for (const std::string& line : canvas_.wrapped(diagram_.chart_note, column.x1 - column.x0)) {
+    std::vector<std::string> lines = canvas_.wrapped(note, column.x1 - column.x0);
+    std::size_t kept = lines.size();
+    const auto key_below = [&](std::size_t count) {
+      return Box{column.x0, column.y0 + static_cast<double>(count) * kNoteLine + 6, column.x1,
+                 column.y1};
+    };
+    while (kept > 0 && !key_fits(key_below(kept), key_columns_)) --kept;
+    if (kept < lines.size()) {
+      lines.resize(kept);
+      if (!lines.empty()) lines.back() = "(more than fits here)";
+    }
+    canvas_.use_font(kNoteFont);
+    for (const std::string& line : lines) {
       top += kNoteLine;
       layout_.labels.push_back(canvas_.show_text(line, column.x0, top - 3, 0.0, kQuietText));
     }
-    top += 6;
+    if (!lines.empty()) top += 6;
   }
   std::vector<Box> drawn;
-  LegendPanel key(canvas_, {column.x0, top, column.x1, column.y1}, column.y1, drawn);
-  if (key.heading("Key")) draw_diagram_key(canvas_, key, diagram_);
+  LegendPanel key(canvas_, {column.x0, top, column.x1, column.y1}, column.y1, drawn, key_columns_);
+  if (key.heading("Key")) draw_diagram_key(canvas_, key, diagram_, chart_shown_);
   key.finish();
   layout_.labels.push_back(drawn.back());  // the whole key, symbols and all
+  if (key_report_) {
+    key_report_->shown = key.shown();
+    key_report_->left_out = key.left_out();
+    key_report_->chart_shown = chart_shown_;
+  }
 }
 
 PageLayout paint_object_diagram(Canvas& canvas, const figure::ObjectDiagram& diagram,
-                                const PageOptions& page, std::vector<PlacedDiagramLabel>* placed) {
+                                const PageOptions& page, std::vector<PlacedDiagramLabel>* placed,
+                                DiagramKeyReport* key) {
   const double enlarge = std::max(1.0, std::min(page.width / kNominalDiagramWidth,
                                                 page.height / kNominalDiagramHeight));
   PageOptions drawn = page;
@@ -234,7 +322,7 @@ PageLayout paint_object_diagram(Canvas& canvas, const figure::ObjectDiagram& dia
   cairo_save(canvas.cairo());
   cairo_scale(canvas.cairo(), enlarge, enlarge);
   const std::size_t first = placed ? placed->size() : 0;
-  PageLayout layout = ObjectDiagramPainter(canvas, diagram, drawn, placed).draw();
+  PageLayout layout = ObjectDiagramPainter(canvas, diagram, drawn, placed, key).draw();
   cairo_restore(canvas.cairo());
   const auto enlarged = [&](const Box& box) {
     return Box{box.x0 * enlarge, box.y0 * enlarge, box.x1 * enlarge, box.y1 * enlarge};

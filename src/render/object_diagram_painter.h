@@ -28,6 +28,14 @@ struct PlacedDiagramLabel {
   PagePoint leader_to{};
 };
 
+/// What the panel's key shows: its entries' names, those left out for want of room, and
+/// whether the chart itself found room.
+struct DiagramKeyReport {
+  std::vector<std::string> shown{};
+  std::vector<std::string> left_out{};
+  bool chart_shown{false};
+};
+
 /// Draws `diagram` on `canvas` across a page of `page.width` by `page.height`. The layout's
 /// frame is where the object is drawn, its window the part of the object's plane the frame
 /// shows (diagram.window widened to the frame's shape, so that x and y have one scale),
@@ -36,6 +44,7 @@ struct PlacedDiagramLabel {
 /// the diagram placed on and around the object go to `placed`, where given, in page units.
 PageLayout paint_object_diagram(Canvas& canvas, const figure::ObjectDiagram& diagram,
                                 const PageOptions& page,
-                                std::vector<PlacedDiagramLabel>* placed = nullptr);
+                                std::vector<PlacedDiagramLabel>* placed = nullptr,
+                                DiagramKeyReport* key = nullptr);
 
 }  // namespace iglic::render

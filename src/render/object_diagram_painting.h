@@ -31,8 +31,14 @@ struct TextLine {
 class ObjectDiagramPainter {
  public:
   ObjectDiagramPainter(Canvas& canvas, const figure::ObjectDiagram& diagram,
-                       const PageOptions& page, std::vector<PlacedDiagramLabel>* placed)
-      : canvas_(canvas), cairo_(canvas.cairo()), diagram_(diagram), page_(page), placed_(placed) {
+                       const PageOptions& page, std::vector<PlacedDiagramLabel>* placed,
+                       DiagramKeyReport* key = nullptr)
+      : canvas_(canvas),
+        cairo_(canvas.cairo()),
+        diagram_(diagram),
+        page_(page),
+        placed_(placed),
+        key_report_(key) {
     lay_out_page();
   }
 
@@ -46,6 +52,16 @@ class ObjectDiagramPainter {
   // panel is left out, so that the object, its contacts and arrows and the caption stay
   // legible, rather than all of them squeezed past reading.
   bool panel_fits(double top) const;
+
+  // The panel beside the object on a page that is not portrait: the chart above its key
+  // where both fit the page's height; else the key beside the chart, in as many columns as
+  // it needs, where the object keeps room; else the key alone, with a line saying that the
+  // chart does not fit. Sets panel_, chart_box_, key_box_ and key_columns_; returns the
+  // panel's left edge.
+  double lay_out_side_panel(double top);
+
+  // Whether the key's entries all find room in `region`, in `columns` columns.
+  bool key_fits(const Box& region, std::size_t columns);
 
   // Breaks the caption, the exact answer and the notes into lines of `width`, keeping as
   // many notes as fit in kMostCaptionShare of the page below `top`; returns their height.
@@ -102,6 +118,11 @@ class ObjectDiagramPainter {
   bool compact_{false};     // a small page: see kCompactPage
   bool portrait_{false};  // the panel under the caption rather than beside the object
   double chart_side_{0};  // the chart's square in the panel
+  bool chart_shown_{true};  // the panel has room for the chart as well as the key
+  bool key_beside_{false};  // the key in columns right of the chart, not under it
+  Box chart_box_{};          // where the chart goes, on a page that is not portrait
+  Box key_box_{};            // where the chart's note and the key go, ditto
+  std::size_t key_columns_{1};
   double scale_{1};  // page units per length unit
   std::vector<TextLine> caption_;
   // What labels keep clear of: markers always; as room runs out they may cover lines of
@@ -113,6 +134,7 @@ class ObjectDiagramPainter {
   std::vector<Box> named_;  // the labels placed so far
   std::vector<PagePoint> outline_;  // the object's, on the page
   std::vector<PlacedDiagramLabel>* placed_;
+  DiagramKeyReport* key_report_;
 };
 
 }  // namespace iglic::render

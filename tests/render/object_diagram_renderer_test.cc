@@ -253,6 +253,55 @@ TEST(RenderObjectDiagram, ShortFingerNamesAreShownInFull) {
   }
 }
 
+// On tall, short, small and nominal pages, with two, three and eight fingers, the key
+// explains every symbol drawn (no entry left out for want of room, and P's entries wherever
+// the chart is drawn), and no text runs past the page's edge: the key goes beside the chart
+// on a short page, under it on a narrow tall one, and the chart's note gives way to it.
+TEST(RenderObjectDiagram, KeyExplainsEverySymbolAndNothingIsClipped) {
+  ObjectDescription octagon{"oct8",
+                            {{{1, 0}, {2, 0}, {3, 1}, {3, 2}, {2, 3}, {1, 3}, {0, 2}, {0, 1}}},
+                            std::nullopt,
+                            std::nullopt,
+                            {}};
+  for (std::size_t edge = 1; edge <= 7; ++edge) {
+    octagon.fingers.push_back({EdgePosition{edge, 0.5}, "", std::nullopt});
+  }
+  octagon.fingers.push_back({EdgePosition{2, 0.2}, "", std::nullopt});
+  const ObjectDescription slot{"U",
+                               {{{0, 0}, {5, 0}, {5, 4}, {4, 4}, {4, 1}, {1, 1}, {1, 4}, {0, 4}}},
+                               std::nullopt,
+                               std::nullopt,
+                               {{EdgePosition{3, 0.5}, "in", std::nullopt},
+                                {EdgePosition{7, 0.3}, "out", std::nullopt},
+                                {EdgePosition{5, 0.7}, "", std::nullopt}}};
+  for (const ObjectDescription& object : {test::paper_p1(), slot, octagon}) {
+    const figure::ObjectDiagram diagram = diagram_of(object);
+    for (const PageOptions& page :
+         {page_of(300, 900), page_of(1000, 250), page_of(400, 300), page_of(800, 600)}) {
+      const std::string where = object.name + " at " + std::to_string(int(page.width)) + "x" +
+                                std::to_string(int(page.height));
+      DiagramKeyReport key;
+      const PageLayout layout = render_page_image(page, [&](Canvas& canvas) {
+                                  return paint_object_diagram(canvas, diagram, page, nullptr, &key);
+                                }).layout;
+      EXPECT_FALSE(key.shown.empty()) << where;
+      EXPECT_TRUE(key.left_out.empty()) << where << ": " << key.left_out.front();
+      if (key.chart_shown && diagram.chart && !diagram.chart->markers.empty()) {
+        const bool explains_p = std::any_of(key.shown.begin(), key.shown.end(), [](const auto& s) {
+          return s.rfind("P", 0) == 0;
+        });
+        EXPECT_TRUE(explains_p) << where;
+      }
+      for (const Box& box : layout.labels) {
+        EXPECT_GE(box.x0, -0.5) << where;
+        EXPECT_GE(box.y0, -0.5) << where;
+        EXPECT_LE(box.x1, page.width + 0.5) << where;
+        EXPECT_LE(box.y1, page.height + 0.5) << where;
+      }
+    }
+  }
+}
+
 // Boxes of half-width `half` along the page segment from a to b, every 2 units.
 void sample_segment(std::vector<Box>& boxes, double ax, double ay, double bx, double by,
                     double half) {
