@@ -48,6 +48,9 @@ constexpr double kCompactPadding = 14;
 constexpr double kKeyColumnWidth = 150;
 constexpr double kKeyColumnGap = 12;
 constexpr std::size_t kMostKeyColumns = 3;
+// A column beside a portrait page's chart narrower than this would cut the key's names
+// short: the key goes under the chart instead.
+constexpr double kNarrowestKeyColumn = 120;
 
 // Whether a page puts the panel under the caption (see kPortraitAspect).
 bool is_portrait(const PageOptions& page) { return page.height > kPortraitAspect * page.width; }
@@ -259,12 +262,13 @@ void ObjectDiagramPainter::draw_panel() {
     layout_.labels.push_back(inset);
     column = {std::max(chart.x1, inset.x1) + kPanelGap, panel_.y0, panel_.x1, panel_.y1};
     // Too narrow or short beside the chart: under it, across the page, in columns.
-    if (!key_fits(column, 1)) {
+    const bool narrow = column.x1 - column.x0 < kNarrowestKeyColumn;
+    if (narrow || !key_fits(column, 1)) {
       const Box under{panel_.x0, inset.y1 + 8, panel_.x1, panel_.y1};
       const auto columns = static_cast<std::size_t>(std::clamp(
           std::floor((under.x1 - under.x0 + kKeyColumnGap) / (kKeyColumnWidth + kKeyColumnGap)),
           1.0, static_cast<double>(kMostKeyColumns)));
-      if (key_fits(under, columns)) {
+      if (narrow || key_fits(under, columns)) {
         column = under;
         key_columns_ = columns;
       }
@@ -290,7 +294,7 @@ void ObjectDiagramPainter::draw_panel() {
     while (kept > 0 && !key_fits(key_below(kept), key_columns_)) --kept;
     if (kept < lines.size()) {
       lines.resize(kept);
-      if (!lines.empty()) lines.back() = "(more than fits here)";
+      if (!lines.empty()) lines.back() = canvas_.fitted("(more than fits here)", column.x1 - column.x0);
     }
     canvas_.use_font(kNoteFont);
     for (const std::string& line : lines) {

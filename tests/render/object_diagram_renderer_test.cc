@@ -256,7 +256,8 @@ TEST(RenderObjectDiagram, ShortFingerNamesAreShownInFull) {
 // On tall, short, small and nominal pages, with two, three and eight fingers, the key
 // explains every symbol drawn (no entry left out for want of room, and P's entries wherever
 // the chart is drawn), and no text runs past the page's edge: the key goes beside the chart
-// on a short page, under it on a narrow tall one, and the chart's note gives way to it.
+// on a short page, under it where the column beside it is too narrow, and the chart's note
+// gives way to it.
 TEST(RenderObjectDiagram, KeyExplainsEverySymbolAndNothingIsClipped) {
   ObjectDescription octagon{"oct8",
                             {{{1, 0}, {2, 0}, {3, 1}, {3, 2}, {2, 3}, {1, 3}, {0, 2}, {0, 1}}},
@@ -277,7 +278,8 @@ TEST(RenderObjectDiagram, KeyExplainsEverySymbolAndNothingIsClipped) {
   for (const ObjectDescription& object : {test::paper_p1(), slot, octagon}) {
     const figure::ObjectDiagram diagram = diagram_of(object);
     for (const PageOptions& page :
-         {page_of(300, 900), page_of(1000, 250), page_of(400, 300), page_of(800, 600)}) {
+         {page_of(300, 900), page_of(1000, 250), page_of(400, 300), page_of(800, 600),
+          page_of(200, 650)}) {
       const std::string where = object.name + " at " + std::to_string(int(page.width)) + "x" +
                                 std::to_string(int(page.height));
       DiagramKeyReport key;
