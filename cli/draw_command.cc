@@ -87,15 +87,6 @@ class ChoosingVisitor : public io::ObjectVisitor {
   std::string place_{};
 };
 
-// "samples/objects.json" -> "objects": the default output sits in the working directory.
-std::string stem_of(const std::string& path) {
-  const std::size_t slash = path.rfind('/');
-  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  const std::size_t dot = base.rfind('.');
-  if (dot != std::string::npos && dot > 0) base.erase(dot);
-  return base.empty() ? "diagram" : base;
-}
-
 int run_draw(const DrawOptions& options) {
   if (!(options.vertex_margin >= 0 && options.vertex_margin < 0.5)) {
     print_error("--vertex-margin: " + rounded_number(options.vertex_margin, 7) +
@@ -115,7 +106,7 @@ int run_draw(const DrawOptions& options) {
     return kUsageError;
   }
   const std::optional<ImageDestination> destination =
-      image_destination(options.image, stem_of(path));
+      image_destination(options.image, input_stem(path, "diagram"));
   if (!destination) return kUsageError;
 
   const io::InputFile input(path);

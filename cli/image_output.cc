@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 
 #include "exit_status.h"
 #include "messages.h"
@@ -56,6 +57,11 @@ std::optional<ImageDestination> image_destination(const ImageOutputOptions& opti
   }
   destination.format = *format;
   return destination;
+}
+
+std::string input_stem(const std::string& input_path, std::string_view fallback) {
+  std::string stem = std::filesystem::path(input_path).stem().string();
+  return stem.empty() ? std::string(fallback) : stem;
 }
 
 render::PageOptions page_options(const ImageOutputOptions& options) {

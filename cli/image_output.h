@@ -38,6 +38,10 @@ struct ImageDestination {
 std::optional<ImageDestination> image_destination(const ImageOutputOptions& options,
                                                   const std::string& default_stem);
 
+/// The stem of an input's file name, for the default output beside the working directory:
+/// "samples/objects.json" -> "objects"; `fallback` where the name has none.
+std::string input_stem(const std::string& input_path, std::string_view fallback);
+
 /// The page for `options`, dated by document_time().
 render::PageOptions page_options(const ImageOutputOptions& options);
 

@@ -101,14 +101,6 @@ std::string base_name(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-// "samples/fig7.json" -> "fig7": the default output sits in the working directory.
-std::string stem_of(const std::string& path) {
-  std::string base = base_name(path);
-  const std::size_t dot = base.rfind('.');
-  if (dot != std::string::npos && dot > 0) base.erase(dot);
-  return base.empty() ? "chart" : base;
-}
-
 int run_plot(const PlotOptions& options) {
   const ImageOutputOptions& image = options.image;
   const ChartContentOptions& content = options.content;
@@ -130,7 +122,7 @@ int run_plot(const PlotOptions& options) {
     ratios = parse_ratio_list(*content.ratios, "--ratios");
     if (!ratios) return kBadInputData;
   }
-  const std::optional<ImageDestination> destination = image_destination(image, stem_of(path));
+  const std::optional<ImageDestination> destination = image_destination(image, input_stem(path, "chart"));
   if (!destination) return kUsageError;
 
   const io::InputFile input(path);
