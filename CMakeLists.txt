@@ -135,6 +135,7 @@ add_executable(iglic
   cli/classify_command.cc
   cli/draw_command.cc
   cli/image_output.cc
+  cli/bad_records.cc
   cli/messages.cc
   cli/output_target.cc
   cli/plot_command.cc

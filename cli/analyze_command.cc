@@ -22,6 +22,7 @@
 #include "iglic/io/ordered_blocks.h"
 #include "iglic/io/streams.h"
 #include "iglic/io/unknown_key_warnings.h"
+#include "bad_records.h"
 #include "messages.h"
 #include "output_target.h"
 
@@ -58,7 +59,8 @@ class AnalyzingVisitor : public io::ObjectVisitor {
  public:
   AnalyzingVisitor(io::AnalysisWriter& writer, io::OutputSink& sink, bool keep_going,
                    double vertex_margin)
-      : writer_(writer), sink_(sink), keep_going_(keep_going), vertex_margin_(vertex_margin) {}
+      : writer_(writer), sink_(sink), bad_records_(sink, keep_going),
+        vertex_margin_(vertex_margin) {}
 
   bool on_object(const ObjectDescription& object, std::string_view place) override {
     const auto analysed = analyse(object, place, vertex_margin_);
@@ -67,25 +69,18 @@ class AnalyzingVisitor : public io::ObjectVisitor {
     return !sink_.failed();
   }
   bool on_record_error(const io::RecordError& error) override {
-    had_bad_record_ = true;
-    sink_.flush();  // the rows before the bad one come out before its message
-    print_error(error.message);
-    if (!keep_going_) return false;
+    if (!bad_records_.report(error.message)) return false;
     writer_.write_error(error);
     return !sink_.failed();
   }
-  void on_warning(std::string_view message) override {
-    sink_.flush();
-    print_warning(message);
-  }
-  bool had_bad_record() const { return had_bad_record_; }
+  void on_warning(std::string_view message) override { bad_records_.warn(message); }
+  bool had_bad_record() const { return bad_records_.seen(); }
 
  private:
   io::AnalysisWriter& writer_;
   io::OutputSink& sink_;
-  bool keep_going_;
+  BadRecordPolicy bad_records_;
   double vertex_margin_;
-  bool had_bad_record_{false};
 };
 
 // The parallel path (--threads above 1, JSON Lines input): blocks of lines are read on
@@ -154,11 +149,8 @@ class BlockAnalyzingVisitor : public io::ObjectVisitor {
 class BlockWriter {
  public:
   BlockWriter(io::AnalysisWriter& writer, io::OutputSink& sink, bool keep_going)
-      : writer_(writer), sink_(sink), keep_going_(keep_going),
-        warnings_([this](std::string_view message) {
-          sink_.flush();
-          print_warning(message);
-        }) {}
+      : writer_(writer), sink_(sink), bad_records_(sink, keep_going),
+        warnings_([this](std::string_view message) { bad_records_.warn(message); }) {}
 
   // False where the run stops: a bad object without --keep-going, or failed output.
   bool write(const AnalyzedBlock& block) {
@@ -167,10 +159,7 @@ class BlockWriter {
     for (const BlockMessage& message : block.messages) {
       if (!write_rows(block, message.rows_before)) return false;
       if (message.error) {
-        had_bad_record_ = true;
-        sink_.flush();  // the rows before the bad one come out before its message
-        print_error(*message.error);
-        if (!keep_going_) return false;
+        if (!bad_records_.report(*message.error)) return false;
       } else {
         warnings_.warn(message.unknown_key.key, message.unknown_key.place,
                        message.unknown_key.message);
@@ -178,7 +167,7 @@ class BlockWriter {
     }
     return write_rows(block, block.row_ends.size());
   }
-  bool had_bad_record() const { return had_bad_record_; }
+  bool had_bad_record() const { return bad_records_.seen(); }
 
  private:
   // Row by row, so that failed output stops the run after the same row as on one thread.
@@ -194,9 +183,8 @@ class BlockWriter {
 
   io::AnalysisWriter& writer_;
   io::OutputSink& sink_;
-  bool keep_going_;
+  BadRecordPolicy bad_records_;
   io::UnknownKeyWarnings warnings_;
-  bool had_bad_record_{false};
   std::size_t written_{0};
   std::size_t start_{0};
 };

@@ -11,6 +11,7 @@
 #include "iglic/io/number_text.h"
 #include "iglic/io/result_writer.h"
 #include "iglic/io/streams.h"
+#include "bad_records.h"
 #include "messages.h"
 #include "output_target.h"
 
@@ -33,31 +34,24 @@ struct ClassifyOptions {
 class ClassifyingVisitor : public io::GraspVisitor {
  public:
   ClassifyingVisitor(io::ResultWriter& writer, io::OutputSink& sink, bool keep_going)
-      : writer_(writer), sink_(sink), keep_going_(keep_going) {}
+      : writer_(writer), sink_(sink), bad_records_(sink, keep_going) {}
 
   bool on_grasp(const io::GraspInput& input) override {
     writer_.write(input, classify(input.grasp));
     return !sink_.failed();
   }
   bool on_record_error(const io::RecordError& error) override {
-    had_bad_record_ = true;
-    sink_.flush();  // the rows before the bad one come out before its message
-    print_error(error.message);
-    if (!keep_going_) return false;
+    if (!bad_records_.report(error.message)) return false;
     writer_.write_error(error);
     return !sink_.failed();
   }
-  void on_warning(std::string_view message) override {
-    sink_.flush();
-    print_warning(message);
-  }
-  bool had_bad_record() const { return had_bad_record_; }
+  void on_warning(std::string_view message) override { bad_records_.warn(message); }
+  bool had_bad_record() const { return bad_records_.seen(); }
 
  private:
   io::ResultWriter& writer_;
   io::OutputSink& sink_;
-  bool keep_going_;
-  bool had_bad_record_{false};
+  BadRecordPolicy bad_records_;
 };
 
 std::optional<double> parse_flag(const std::optional<std::string>& text, std::string_view flag,
