@@ -137,7 +137,9 @@ add_executable(iglic
   cli/image_output.cc
   cli/bad_records.cc
   cli/messages.cc
+  cli/option_checks.cc
   cli/output_target.cc
+  cli/parse_errors.cc
   cli/plot_command.cc
 )
 target_include_directories(iglic PRIVATE cli)

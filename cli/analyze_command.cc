@@ -24,6 +24,7 @@
 #include "iglic/io/unknown_key_warnings.h"
 #include "bad_records.h"
 #include "messages.h"
+#include "option_checks.h"
 #include "output_target.h"
 
 namespace iglic::cli {
@@ -250,6 +251,7 @@ int run_analyze(const AnalyzeOptions& options) {
                 " must lie in [0, 0.5), a fraction of the edge's length");
     return kUsageError;
   }
+  if (const auto refused = refuse_directory_input(options.input)) return *refused;
   std::string why;
   const std::optional<io::ObjectInputFormat> input_format =
       io::choose_object_input_format(options.input, options.input_format, why);
@@ -308,31 +310,34 @@ Subcommand add_analyze_command(CLI::App& app) {
   command.add_option("OBJECTS", options->input,
                      "JSON file of one object or {\"objects\": [...]}, or JSON Lines of objects "
                      "(- for standard input with --input-format)")
-      ->required();
+      ->required()
+      ->type_name("");
   command.add_option("--input-format", options->input_format,
-                     "Input format when the extension does not tell")
-      ->check(CLI::IsMember({"jsonl", "json"}))
-      ->type_name("json|jsonl");
+                     "json or jsonl: the input's format, where its extension does not tell")
+      ->check(one_of({"json", "jsonl"}))
+      ->type_name("FORMAT");
   command.add_option("-f,--format", options->format,
-                     "Output format (default: the input's, json or jsonl)")
-      ->check(CLI::IsMember({"text", "csv", "jsonl", "json"}))
-      ->type_name("text|csv|jsonl|json");
+                     "text, csv, jsonl or json: the output format (default: the input's, json "
+                     "or jsonl)")
+      ->check(one_of({"text", "csv", "jsonl", "json"}))
+      ->type_name("FORMAT");
   command.add_option("-o,--output", options->output,
                      "Write to FILE, replacing it only when the run completes (default: "
                      "standard output)")
       ->type_name("FILE");
   command.add_option("--vertex-margin", options->vertex_margin,
                      "Warn about a contact within this fraction of its edge's length from a "
-                     "vertex (default 0.05)")
+                     "vertex, from 0 to below 0.5 (default 0.05)")
+      ->check(any_number())
       ->type_name("FRACTION");
   command.add_flag("--keep-going", options->keep_going,
                    "Give a bad object an output row with outcome 'error' and go on (the exit "
                    "status is still 2)");
   command.add_option("--threads", options->threads,
-                     "Analyse JSON Lines on N threads (default: one per core; 1 reads and "
+                     "Analyse JSON Lines on N threads, 1 to 256 (default: one per core; 1 reads and "
                      "writes each object in turn). Output and messages are the same for "
                      "any N; rows still come out as soon as their block of input is done")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
+      ->check(whole_number_from(1, 256))
       ->type_name("N");
   command.footer(
       "Examples:\n"

@@ -3,7 +3,9 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 #include "exit_status.h"
 #include "iglic/core/liftability.h"
@@ -13,6 +15,7 @@
 #include "iglic/io/streams.h"
 #include "bad_records.h"
 #include "messages.h"
+#include "option_checks.h"
 #include "output_target.h"
 
 namespace iglic::cli {
@@ -68,8 +71,19 @@ std::optional<double> parse_flag(const std::optional<std::string>& text, std::st
 
 int classify_one(const ClassifyOptions& options) {
   if (!options.psi1 || !options.psi2 || !options.ratio) {
-    print_error(
-        "classify needs --psi1, --psi2 and --ratio (or --input FILE); see iglic classify --help");
+    // Name what is missing, so that one run tells all of it.
+    std::vector<std::string_view> missing;
+    if (!options.psi1) missing.push_back("--psi1");
+    if (!options.psi2) missing.push_back("--psi2");
+    if (!options.ratio) missing.push_back("--ratio");
+    std::string listed;
+    for (std::size_t i = 0; i < missing.size(); ++i) {
+      if (i > 0) listed += i + 1 == missing.size() ? " and " : ", ";
+      listed += missing[i];
+    }
+    const bool some_given = missing.size() < 3 || options.tg_ratio;
+    print_error("classify needs " + listed + (some_given ? " too" : "") +
+                " (or --input FILE); see iglic classify --help");
     return kUsageError;
   }
   if (options.keep_going) {
@@ -119,6 +133,7 @@ int classify_stream(const ClassifyOptions& options) {
     return kUsageError;
   }
   const std::string& path = *options.input;
+  if (const auto refused = refuse_directory_input(path)) return *refused;
   std::string why;
   const std::optional<io::InputFormat> input_format =
       io::choose_input_format(path, options.input_format, why);
@@ -184,13 +199,14 @@ Subcommand add_classify_command(CLI::App& app) {
                      "- for standard input)")
       ->type_name("FILE");
   command.add_option("--input-format", options->input_format,
-                     "Input format when the extension does not tell")
-      ->check(CLI::IsMember({"csv", "jsonl", "json"}))
-      ->type_name("csv|jsonl|json");
+                     "csv, jsonl or json: the input's format, where its extension does not tell")
+      ->check(one_of({"csv", "jsonl", "json"}))
+      ->type_name("FORMAT");
   command.add_option("-f,--format", options->format,
-                     "Output format (default: text for one grasp, the input's format for --input)")
-      ->check(CLI::IsMember({"text", "csv", "jsonl", "json"}))
-      ->type_name("text|csv|jsonl|json");
+                     "text, csv, jsonl or json: the output format (default: text for one "
+                     "grasp, the input's format for --input)")
+      ->check(one_of({"text", "csv", "jsonl", "json"}))
+      ->type_name("FORMAT");
   command.add_option("-o,--output", options->output,
                      "Write to FILE, replacing it only when the run completes (default: "
                      "standard output)")

@@ -16,6 +16,7 @@
 #include "iglic/render/object_diagram_renderer.h"
 #include "image_output.h"
 #include "messages.h"
+#include "option_checks.h"
 #include "output_target.h"
 
 namespace iglic::cli {
@@ -94,6 +95,7 @@ int run_draw(const DrawOptions& options) {
     return kUsageError;
   }
   const std::string& path = options.input;
+  if (const auto refused = refuse_directory_input(path)) return *refused;
   std::string why;
   const std::optional<io::ObjectInputFormat> input_format =
       io::choose_object_input_format(path, options.input_format, why);
@@ -179,21 +181,24 @@ Subcommand add_draw_command(CLI::App& app) {
       .add_option("OBJECT", options->input,
                   "JSON document of one object, {\"objects\": [...]} or JSON Lines (- for "
                   "standard input with --input-format)")
-      ->required();
+      ->required()
+      ->type_name("");
   command.add_option("--input-format", options->input_format,
-                     "Input format when the extension does not tell")
-      ->check(CLI::IsMember({"json", "jsonl"}))
-      ->type_name("json|jsonl");
+                     "json or jsonl: the input's format, where its extension does not tell")
+      ->check(one_of({"json", "jsonl"}))
+      ->type_name("FORMAT");
   command.add_option("--object", options->object,
                      "Which object of a file of several to draw: its name, or else its index "
                      "from 0 (required when the file holds more than one)")
       ->type_name("NAME|INDEX");
   command.add_option("--title", options->title,
-                     "The diagram's title (default: the object's name; \"\" for none)");
+                     "The diagram's title (default: the object's name; \"\" for none)")
+      ->type_name("TEXT");
   command.add_flag("--no-chart", options->no_chart, "Leave out the small chart beside the object");
   command.add_option("--vertex-margin", options->vertex_margin,
                      "Warn about a contact within this fraction of its edge's length from a "
-                     "vertex (default 0.05), as analyze does")
+                     "vertex, from 0 to below 0.5 (default 0.05), as analyze does")
+      ->check(any_number())
       ->type_name("FRACTION");
   add_image_output_options(command, options->image);
   command.footer(

@@ -6,34 +6,56 @@
 #include <filesystem>
 
 #include "exit_status.h"
+#include "iglic/core/number_format.h"
 #include "messages.h"
+#include "option_checks.h"
 
 namespace iglic::cli {
 namespace {
 
 constexpr std::int64_t kFixedDocumentTime = 946684800;  // 2000-01-01T00:00:00Z
+// --scale's range: the renderer takes (0, 8]; below a quarter nothing is legible.
+constexpr double kSmallestScale = 0.25;
+constexpr double kLargestScale = 8;
+constexpr double kDefaultScale = 1;
+
+// Says that --scale means nothing for vector output, once the format is known.
+void warn_about_unused_scale(const ImageOutputOptions& options, render::ImageFormat format) {
+  if (options.scale && format != render::ImageFormat::png) {
+    print_warning("--scale applies to PNG only; ignored for " +
+                  std::string(render::image_format_name(format)) + " output");
+  }
+}
 
 }  // namespace
 
 void add_image_output_options(CLI::App& command, ImageOutputOptions& options) {
+  const std::string page_range = range_text(render::kSmallestPage, render::kLargestPage);
   command.add_option("-o,--output", options.output,
                      "Write the image to FILE (.png, .svg or .pdf; - for standard output), "
                      "replacing it only when complete")
       ->type_name("FILE");
   command.add_option("-f,--format", options.format,
-                     "Image format when the extension does not tell (default for -: png)")
-      ->check(CLI::IsMember({"png", "svg", "pdf"}))
-      ->type_name("png|svg|pdf");
-  command.add_option("--width", options.width, "Page width: pixels for PNG, points for SVG/PDF")
-      ->check(CLI::Range(render::kSmallestPage, render::kLargestPage))
-      ->capture_default_str();
-  command.add_option("--height", options.height, "Page height, as --width")
-      ->check(CLI::Range(render::kSmallestPage, render::kLargestPage))
-      ->capture_default_str();
+                     "png, svg or pdf: the image format, where -o's extension does not tell "
+                     "(default for -: png)")
+      ->check(one_of({"png", "svg", "pdf"}))
+      ->type_name("FORMAT");
+  command.add_option("--width", options.width,
+                     "Page width: pixels for PNG, points for SVG/PDF; " + page_range +
+                         " (default " + rounded_number(options.width, 7) + ")")
+      ->check(number_from(render::kSmallestPage, render::kLargestPage))
+      ->type_name("SIZE");
+  command.add_option("--height", options.height,
+                     "Page height, as --width; " + page_range + " (default " +
+                         rounded_number(options.height, 7) + ")")
+      ->check(number_from(render::kSmallestPage, render::kLargestPage))
+      ->type_name("SIZE");
   command.add_option("--scale", options.scale,
-                     "PNG only: device pixels per pixel, e.g. 2 for a high-DPI display")
-      ->check(CLI::Range(0.25, 8.0))
-      ->capture_default_str();
+                     "PNG only: device pixels per pixel, e.g. 2 for a high-DPI display; " +
+                         range_text(kSmallestScale, kLargestScale) + " (default " +
+                         rounded_number(kDefaultScale, 7) + ")")
+      ->check(number_from(kSmallestScale, kLargestScale))
+      ->type_name("FACTOR");
 }
 
 std::optional<ImageDestination> image_destination(const ImageOutputOptions& options,
@@ -45,17 +67,27 @@ std::optional<ImageDestination> image_destination(const ImageOutputOptions& opti
   if (!options.output) {
     destination.path =
         default_stem + "." + std::string(render::image_format_name(destination.format));
+    warn_about_unused_scale(options, destination.format);
     return destination;
   }
   destination.path = *options.output;
-  if (options.format || destination.path == "-") return destination;
-  const auto format = render::image_format_from_path(destination.path);
-  if (!format) {
+  const std::optional<render::ImageFormat> named_by_path =
+      destination.path == "-" ? std::nullopt : render::image_format_from_path(destination.path);
+  if (options.format && named_by_path && *named_by_path != destination.format) {
+    // Writing PDF bytes into x.svg would leave a file that no viewer opens as its name says.
+    print_error("-o " + destination.path + " names " +
+                std::string(render::image_format_name(*named_by_path)) +
+                " output, but --format is " + *options.format +
+                ": drop --format or change the file's extension");
+    return std::nullopt;
+  }
+  if (!options.format && named_by_path) destination.format = *named_by_path;
+  if (!options.format && !named_by_path && destination.path != "-") {
     print_error("cannot tell the image format of " + destination.path +
                 " from its extension (.png, .svg, .pdf): give --format");
     return std::nullopt;
   }
-  destination.format = *format;
+  warn_about_unused_scale(options, destination.format);
   return destination;
 }
 
@@ -68,7 +100,7 @@ render::PageOptions page_options(const ImageOutputOptions& options) {
   render::PageOptions page;
   page.width = options.width;
   page.height = options.height;
-  page.scale = options.scale;
+  page.scale = options.scale.value_or(kDefaultScale);
   page.document_time = document_time();
   return page;
 }

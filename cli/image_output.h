@@ -21,7 +21,7 @@ struct ImageOutputOptions {
   std::optional<std::string> format{};  ///< png, svg or pdf; else from the extension.
   double width{800};                    ///< Pixels for PNG, points for SVG and PDF.
   double height{600};
-  double scale{1};                      ///< PNG device pixels per pixel.
+  std::optional<double> scale{};        ///< PNG device pixels per pixel; 1 unless given.
 };
 
 /// Adds -o, -f, --width, --height and --scale to `command`.
@@ -34,7 +34,9 @@ struct ImageDestination {
 };
 
 /// The destination for `options`, `default_stem` + the format's extension when no -o is
-/// given; empty (after saying why on standard error) for a usage error.
+/// given; empty (after saying why on standard error) for a usage error: an -o whose
+/// extension is not an image format's without --format, or one that names another format
+/// than --format. Warns that --scale is ignored for SVG and PDF.
 std::optional<ImageDestination> image_destination(const ImageOutputOptions& options,
                                                   const std::string& default_stem);
 

@@ -16,6 +16,7 @@
 #include "draw_command.h"
 #include "exit_status.h"
 #include "iglic/io/atomic_file.h"
+#include "parse_errors.h"
 #include "plot_command.h"
 #include "subcommand.h"
 
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
         "iglic"};
     app.set_version_flag("--version", "iglic " IGLIC_VERSION);
     app.require_subcommand(1);
+    app.failure_message(iglic::cli::describe_parse_error);
     app.footer(
         "Examples:\n"
         "  iglic classify --psi1 pi --psi2 -pi/4 --ratio -0.75 --tg-ratio -0.5\n"

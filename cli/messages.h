@@ -3,6 +3,7 @@
 // "iglic: warning: ...", one line each.
 
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "exit_status.h"
@@ -12,6 +13,10 @@ namespace iglic::cli {
 
 void print_error(std::string_view message);
 void print_warning(std::string_view message);
+
+/// Refuses an input path that names a directory, before its name is read for a format:
+/// prints why and gives kFileError. Nothing for a file, a missing path or "-".
+std::optional<ExitStatus> refuse_directory_input(const std::string& path);
 
 /// Where a read ended on an input that is malformed as a whole or cannot be read: prints
 /// its message and gives the exit status (kBadInputData or kFileError). Nothing for a read

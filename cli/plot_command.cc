@@ -13,6 +13,7 @@
 #include "iglic/io/streams.h"
 #include "image_output.h"
 #include "messages.h"
+#include "option_checks.h"
 #include "output_target.h"
 
 namespace iglic::cli {
@@ -106,6 +107,7 @@ int run_plot(const PlotOptions& options) {
   const ChartContentOptions& content = options.content;
   const std::string& path = options.input;
   const bool from_stdin = path == "-";
+  if (const auto refused = refuse_directory_input(path)) return *refused;
   std::string why;
   const std::optional<io::InputFormat> input_format =
       io::choose_input_format(path, options.input_format, why);
@@ -205,11 +207,12 @@ Subcommand add_plot_command(CLI::App& app) {
                      "standard input with --input-format); a JSON document may also carry "
                      "\"title\", \"ratios\" and \"units\". Or a file of two-finger objects "
                      "(docs/objects.md)")
-      ->required();
+      ->required()
+      ->type_name("");
   command.add_option("--input-format", options->input_format,
-                     "Input format when the extension does not tell")
-      ->check(CLI::IsMember({"csv", "jsonl", "json"}))
-      ->type_name("csv|jsonl|json");
+                     "csv, jsonl or json: the input's format, where its extension does not tell")
+      ->check(one_of({"csv", "jsonl", "json"}))
+      ->type_name("FORMAT");
   add_image_output_options(command, options->image);
   add_chart_content_options(command, options->content);
   command.add_flag("--shade", options->content.shade,

@@ -78,6 +78,7 @@ iglic_add_test(cli_tests
           cli/analyze_threads_test.cc
           cli/bad_input_corpus_test.cc
           cli/classify_command_test.cc
+          cli/messages_test.cc
           cli/object_corpus_test.cc
           cli/output_safety_test.cc
   # nlohmann-json reads analyze's output back, independently of iglic's own readers.

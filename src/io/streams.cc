@@ -5,6 +5,7 @@
 #include <utility>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace iglic::io {
@@ -102,6 +103,20 @@ int LineReader::next_byte_after_refill() {
   return next_byte();
 }
 
+namespace {
+std::string directory_message(const std::string& path) {
+  return "cannot read " + path + ": it is a directory, not a file";
+}
+}  // namespace
+
+std::optional<std::string> directory_input_error(const std::string& path) {
+  struct stat status {};
+  if (path == "-" || ::stat(path.c_str(), &status) != 0 || !S_ISDIR(status.st_mode)) {
+    return std::nullopt;
+  }
+  return directory_message(path);
+}
+
 InputFile::InputFile(const std::string& path) : standard_input_(path == "-") {
   if (standard_input_) {
     fd_ = STDIN_FILENO;
@@ -110,7 +125,17 @@ InputFile::InputFile(const std::string& path) : standard_input_(path == "-") {
   }
   name_ = path;
   fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd_ < 0) error_ = "cannot read " + path + ": " + std::strerror(errno);
+  if (fd_ < 0) {
+    error_ = "cannot read " + path + ": " + std::strerror(errno);
+    return;
+  }
+  // open(2) opens a directory for reading too; read(2) would then fail with EISDIR.
+  struct stat status {};
+  if (::fstat(fd_, &status) == 0 && S_ISDIR(status.st_mode)) {
+    ::close(fd_);
+    fd_ = -1;
+    error_ = directory_message(path);
+  }
 }
 
 InputFile::~InputFile() {

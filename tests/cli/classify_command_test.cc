@@ -58,7 +58,9 @@ TEST(ClassifyOne, JsonFormatIsAGraspsDocument) {
 TEST(ClassifyErrors, ExitStatusesAndMessages) {
   const ProcessResult usage = run_iglic({"classify", "--psi1", "pi"});
   EXPECT_EQ(usage.exit_status, 1);
-  EXPECT_TRUE(contains(usage.standard_error, "needs --psi1, --psi2 and --ratio"));
+  EXPECT_EQ(usage.standard_error,
+            "iglic: classify needs --psi2 and --ratio too (or --input FILE); see iglic classify "
+            "--help\n");
 
   const ProcessResult unknown = run_iglic({"classify", "--colour", "red"});
   EXPECT_EQ(unknown.exit_status, 1);

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstring>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -85,6 +86,11 @@ class LineReader {
   int read_errno_{0};
 };
 
+/// `cannot read samples: it is a directory, not a file` where `path` names a directory
+/// (standard input, "-", never does); empty otherwise. A directory is refused before its
+/// name is read for a format, so that `samples.csv/` is not taken for a CSV file.
+std::optional<std::string> directory_input_error(const std::string& path);
+
 /// The input of a batch: a file opened for reading, or standard input for "-". Closes the
 /// file when it goes.
 class InputFile {
@@ -96,7 +102,8 @@ class InputFile {
 
   bool ok() const { return fd_ >= 0; }
   int fd() const { return fd_; }
-  /// `cannot read grasps.csv: No such file or directory`, when !ok().
+  /// `cannot read grasps.csv: No such file or directory`, when !ok(); a directory is not
+  /// ok (directory_input_error).
   const std::string& error() const { return error_; }
   /// How messages name the input: its path, or `<stdin>`.
   const std::string& name() const { return name_; }

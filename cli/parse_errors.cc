@@ -1,0 +1,135 @@
+#include "parse_errors.h"
+
+#include <string_view>
+#include <vector>
+
+#include "iglic/io/text_quote.h"
+
+namespace iglic::cli {
+namespace {
+
+// The subcommand being parsed when the error came, or the top-level app before one.
+const CLI::App& innermost_parsed(const CLI::App& app) {
+  const std::vector<CLI::App*> parsed = app.get_subcommands();
+  return parsed.empty() ? app : innermost_parsed(*parsed.back());
+}
+
+// "iglic classify" for a subcommand, "iglic" for the top-level app.
+std::string command_name(const CLI::App& app, const CLI::App& top) {
+  return &app == &top ? std::string(top.get_name()) : top.get_name() + " " + app.get_name();
+}
+
+std::string help_hint(const CLI::App& app, const CLI::App& top) {
+  return "see " + command_name(app, top) + " --help";
+}
+
+// The option of `app` an error's text is about: CLI11 starts such texts with the
+// option's name ("--width: ...").
+const CLI::Option* option_named_in(const CLI::App& app, std::string_view text) {
+  for (const CLI::Option* option : app.get_options()) {
+    const std::string name = option->get_name();
+    if (!name.empty() && text.substr(0, name.size()) == name &&
+        (text.size() == name.size() || text[name.size()] == ':' || text[name.size()] == ' ')) {
+      return option;
+    }
+  }
+  return nullptr;
+}
+
+// The first argument `app` could not place, as the user wrote it.
+std::string first_unplaced(const CLI::App& app) {
+  const std::vector<std::string> remaining = app.remaining();
+  return remaining.empty() ? std::string() : remaining.front();
+}
+
+std::string subcommand_list(const CLI::App& top) {
+  std::string list;
+  const std::vector<const CLI::App*> subcommands = top.get_subcommands({});
+  for (std::size_t i = 0; i < subcommands.size(); ++i) {
+    if (i > 0) list += i + 1 == subcommands.size() ? " or " : ", ";
+    list += subcommands[i]->get_name();
+  }
+  return list;
+}
+
+std::string unplaced_argument(const std::string& argument, const CLI::App& app,
+                              const CLI::App& top) {
+  const bool option = argument.size() > 1 && argument.front() == '-';
+  if (&app == &top && !option) {
+    return "unknown subcommand " + io::quote_for_message(argument) + " (" + subcommand_list(top) +
+           "); see iglic --help";
+  }
+  const std::string where = &app == &top ? "" : app.get_name() + ": ";
+  return where + (option ? "unknown option " : "unexpected argument ") +
+         io::quote_for_message(argument) + "; " + help_hint(app, top);
+}
+
+std::string missing_required(const CLI::App& app, const CLI::App& top) {
+  if (&app == &top) {
+    return "a subcommand is required: " + subcommand_list(top) + "; see iglic --help";
+  }
+  std::string missing;
+  for (const CLI::Option* option : app.get_options()) {
+    if (option->get_required() && option->count() == 0) {
+      missing = option->get_name(true);
+      break;
+    }
+  }
+  return app.get_name() + ": " + (missing.empty() ? "an argument" : missing) + " is missing; " +
+         help_hint(app, top);
+}
+
+// A message of CLI11's own, lower-cased at its start as ours are.
+std::string as_ours(std::string text) {
+  if (!text.empty() && text.front() >= 'A' && text.front() <= 'Z') {
+    text.front() = static_cast<char>(text.front() - 'A' + 'a');
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string describe_parse_error(const CLI::App* app, const CLI::Error& error) {
+  const CLI::App& top = *app;
+  const CLI::App& parsed = innermost_parsed(top);
+  const std::string text = error.what();
+  std::string message;
+  if (dynamic_cast<const CLI::RequiredError*>(&error) != nullptr) {
+    // Before a subcommand, CLI11 says one is required even where the argument it stopped
+    // at was an unknown subcommand or option.
+    const std::string unplaced = first_unplaced(top);
+    message = &parsed == &top && !unplaced.empty() ? unplaced_argument(unplaced, top, top)
+                                                  : missing_required(parsed, top);
+  } else if (dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr) {
+    const CLI::App& holder = first_unplaced(parsed).empty() ? top : parsed;
+    message = unplaced_argument(first_unplaced(holder), holder, top);
+  } else if (dynamic_cast<const CLI::ArgumentMismatch*>(&error) != nullptr) {
+    const CLI::Option* option = option_named_in(parsed, text);
+    if (option == nullptr) {
+      message = as_ours(text);
+    } else if (option->count() > 1) {
+      message = option->get_name() + " is given more than once; " + help_hint(parsed, top);
+    } else {
+      message = option->get_name() + " needs a value (" + option->get_type_name() + "); " +
+                help_hint(parsed, top);
+    }
+  } else if (dynamic_cast<const CLI::ConversionError*>(&error) != nullptr) {
+    // Options with values are checked before conversion (option_checks.h): what is left
+    // is a value given to a flag, "--degrees=maybe".
+    const CLI::Option* flag = nullptr;
+    for (const CLI::Option* option : parsed.get_options()) {
+      if (option->get_items_expected_max() == 0 && text.find(option->get_name() + " =") != std::string::npos) {
+        flag = option;
+      }
+    }
+    message = flag != nullptr
+                  ? flag->get_name() + " is a flag: it takes no value; " + help_hint(parsed, top)
+                  : as_ours(text);
+  } else {
+    // Validation errors read "--width: " and our validator's words (option_checks.h).
+    message = as_ours(text);
+  }
+  return "iglic: " + message + "\n";
+}
+
+}  // namespace iglic::cli

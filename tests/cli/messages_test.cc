@@ -1,0 +1,233 @@
+// End-to-end: what the command line says when it cannot do what it is asked, and what its
+// --help shows. Each message is one `iglic: ` line that names what was not understood, and
+// each test states the exit status and the exact standard error (docs/reliability.md).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "support/run_binary.h"
+
+namespace iglic::testing {
+namespace {
+
+struct MessageCase {
+  std::vector<std::string> arguments{};
+  int status{};
+  std::string standard_error{};
+};
+
+void expect_messages(const std::vector<MessageCase>& cases) {
+  for (const MessageCase& expected : cases) {
+    std::string command;
+    for (const std::string& argument : expected.arguments) command += " " + argument;
+    const ProcessResult result = run_iglic(expected.arguments);
+    EXPECT_EQ(result.exit_status, expected.status) << command;
+    EXPECT_EQ(result.standard_error, expected.standard_error) << command;
+  }
+}
+
+// An unknown subcommand or option is named, not taken for a missing subcommand.
+TEST(ParseErrors, NameWhatWasNotUnderstoodBeforeASubcommand) {
+  expect_messages({
+      {{"foo"}, 1,
+       "iglic: unknown subcommand \"foo\" (classify, plot, analyze, chart or draw); see iglic "
+       "--help\n"},
+      {{"-V"}, 1, "iglic: unknown option \"-V\"; see iglic --help\n"},
+      {{"--bogus", "classify"}, 1, "iglic: unknown option \"--bogus\"; see iglic --help\n"},
+      {{}, 1,
+       "iglic: a subcommand is required: classify, plot, analyze, chart or draw; see iglic "
+       "--help\n"},
+  });
+}
+
+// CLI11's own errors inside every subcommand come out as iglic's messages, status 1.
+TEST(ParseErrors, EverySubcommandWordsCli11sErrorsAsItsOwn) {
+  expect_messages({
+      {{"classify", "--bogus"}, 1,
+       "iglic: classify: unknown option \"--bogus\"; see iglic classify --help\n"},
+      {{"classify", "foo"}, 1,
+       "iglic: classify: unexpected argument \"foo\"; see iglic classify --help\n"},
+      {{"plot"}, 1, "iglic: plot: GRASPS is missing; see iglic plot --help\n"},
+      {{"plot", "a.csv", "b.csv"}, 1,
+       "iglic: plot: unexpected argument \"b.csv\"; see iglic plot --help\n"},
+      {{"analyze"}, 1, "iglic: analyze: OBJECTS is missing; see iglic analyze --help\n"},
+      {{"draw"}, 1, "iglic: draw: OBJECT is missing; see iglic draw --help\n"},
+      {{"chart", "-x"}, 1, "iglic: chart: unknown option \"-x\"; see iglic chart --help\n"},
+      {{"classify", "--psi1"}, 1,
+       "iglic: --psi1 needs a value (ANGLE); see iglic classify --help\n"},
+      {{"classify", "--psi1", "1", "--psi1", "2"}, 1,
+       "iglic: --psi1 is given more than once; see iglic classify --help\n"},
+      {{"chart", "--width"}, 1, "iglic: --width needs a value (SIZE); see iglic chart --help\n"},
+      {{"draw", "o.json", "--object"}, 1,
+       "iglic: --object needs a value (NAME|INDEX); see iglic draw --help\n"},
+      {{"chart", "--degrees=maybe"}, 1,
+       "iglic: --degrees is a flag: it takes no value; see iglic chart --help\n"},
+  });
+}
+
+// Refused values are quoted, the accepted ones listed, and numbers written as people do.
+TEST(ParseErrors, RefusedValuesNameWhatIsAccepted) {
+  expect_messages({
+      {{"chart", "--width", "150"}, 1, "iglic: --width: 150 must be from 200 to 10000\n"},
+      {{"plot", "x.csv", "--height", "1e9"}, 1,
+       "iglic: --height: 1e9 must be from 200 to 10000\n"},
+      {{"chart", "--width", "abc"}, 1, "iglic: --width: \"abc\" is not a number\n"},
+      {{"draw", "o.json", "--scale", "0"}, 1, "iglic: --scale: 0 must be from 0.25 to 8\n"},
+      {{"chart", "--format", "gif"}, 1,
+       "iglic: --format: \"gif\" is not one of png, svg or pdf\n"},
+      {{"classify", "--format", "xml"}, 1,
+       "iglic: --format: \"xml\" is not one of text, csv, jsonl or json\n"},
+      {{"classify", "--input-format", "tsv"}, 1,
+       "iglic: --input-format: \"tsv\" is not one of csv, jsonl or json\n"},
+      {{"analyze", "o.json", "--input-format", "csv"}, 1,
+       "iglic: --input-format: \"csv\" is not one of json or jsonl\n"},
+      {{"analyze", "o.json", "--threads", "0"}, 1, "iglic: --threads: 0 must be from 1 to 256\n"},
+      {{"analyze", "o.json", "--threads", "many"}, 1,
+       "iglic: --threads: \"many\" is not a whole number (1 to 256)\n"},
+      {{"analyze", "o.json", "--vertex-margin", "abc"}, 1,
+       "iglic: --vertex-margin: \"abc\" is not a number\n"},
+      {{"draw", "o.json", "--vertex-margin", "wide"}, 1,
+       "iglic: --vertex-margin: \"wide\" is not a number\n"},
+  });
+}
+
+// A value that passes the check is taken as iglic reads numbers: "2e2" is 200.
+TEST(ParseErrors, CheckedNumbersAreReadAsIglicReadsNumbers) {
+  const std::string directory = make_scratch_directory("CheckedNumbers");
+  const ProcessResult result =
+      run_iglic({"chart", "--width", "2e2", "--height", "200", "-o", directory + "/c.svg"});
+  EXPECT_EQ(result.exit_status, 0) << result.standard_error;
+  EXPECT_EQ(result.standard_error, "");
+}
+
+// One grasp from flags: the message names exactly the flags that are missing.
+TEST(ClassifyMessages, NamesTheMissingFlags) {
+  expect_messages({
+      {{"classify", "--psi1", "pi"}, 1,
+       "iglic: classify needs --psi2 and --ratio too (or --input FILE); see iglic classify "
+       "--help\n"},
+      {{"classify", "--psi1", "pi", "--psi2", "0"}, 1,
+       "iglic: classify needs --ratio too (or --input FILE); see iglic classify --help\n"},
+      {{"classify", "--tg-ratio", "-0.5"}, 1,
+       "iglic: classify needs --psi1, --psi2 and --ratio too (or --input FILE); see iglic "
+       "classify --help\n"},
+      {{"classify"}, 1,
+       "iglic: classify needs --psi1, --psi2 and --ratio (or --input FILE); see iglic classify "
+       "--help\n"},
+  });
+}
+
+// A directory is not a file: status 3 for every command that reads one, whatever its name
+// says or --input-format.
+TEST(InputMessages, ADirectoryIsRefusedAsUnreadable) {
+  const std::string directory = make_scratch_directory("DirectoryInput");
+  const std::string named_csv = directory + "/grasps.csv";
+  std::filesystem::create_directory(named_csv);
+  const std::string out = directory + "/out.png";
+  const std::string samples_message =
+      "iglic: cannot read samples: it is a directory, not a file\n";
+  const std::string named_csv_message =
+      "iglic: cannot read " + named_csv + ": it is a directory, not a file\n";
+  expect_messages({
+      {{"classify", "--input", "samples"}, 3, samples_message},
+      {{"classify", "--input", "samples", "--input-format", "csv"}, 3, samples_message},
+      {{"classify", "--input", named_csv}, 3, named_csv_message},
+      {{"plot", "samples", "-o", out}, 3, samples_message},
+      {{"plot", named_csv, "-o", out}, 3, named_csv_message},
+      {{"plot", "samples", "--input-format", "jsonl", "-o", out}, 3, samples_message},
+      {{"analyze", "samples"}, 3, samples_message},
+      {{"analyze", "samples", "--input-format", "json"}, 3, samples_message},
+      {{"draw", "samples", "-o", out}, 3, samples_message},
+      {{"draw", "samples", "--input-format", "json", "-o", out}, 3, samples_message},
+  });
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// --scale changes PNG pixels only: for SVG and PDF it is accepted with a warning.
+TEST(ImageMessages, ScaleForVectorOutputIsAWarning) {
+  const std::string directory = make_scratch_directory("ScaleWarning");
+  expect_messages({
+      {{"chart", "--scale", "2", "-o", directory + "/c.svg"}, 0,
+       "iglic: warning: --scale applies to PNG only; ignored for svg output\n"},
+      {{"chart", "--scale", "2", "-o", directory + "/c.png"}, 0, ""},
+      {{"plot", "samples/paper-grasps.csv", "--scale", "3", "-o", directory + "/p.pdf"}, 0,
+       "iglic: warning: --scale applies to PNG only; ignored for pdf output\n"},
+      {{"draw", "samples/objects.json", "--object", "0", "--scale", "2", "-o",
+        directory + "/d.svg"},
+       0, "iglic: warning: --scale applies to PNG only; ignored for svg output\n"},
+  });
+}
+
+// --format and -o's extension must agree: a PDF is never written into x.svg.
+TEST(ImageMessages, FormatThatContradictsTheExtensionIsRefused) {
+  const std::string directory = make_scratch_directory("FormatContradiction");
+  const std::string svg = directory + "/x.svg";
+  write_file(svg, "old");
+  const std::string refusal = "iglic: -o " + svg +
+                              " names svg output, but --format is pdf: drop --format or change "
+                              "the file's extension\n";
+  expect_messages({
+      {{"chart", "--format", "pdf", "-o", svg}, 1, refusal},
+      {{"plot", "samples/paper-grasps.csv", "--format", "pdf", "-o", svg}, 1, refusal},
+      {{"draw", "samples/objects.json", "--object", "0", "--format", "pdf", "-o", svg}, 1,
+       refusal},
+  });
+  EXPECT_EQ(read_file(svg), "old");
+
+  // Agreement, an extension that names no image format, and standard output all work.
+  const std::string upper = directory + "/y.SVG";
+  const std::string other = directory + "/chart.image";
+  expect_messages({
+      {{"chart", "-o", svg}, 0, ""},
+      {{"chart", "--format", "svg", "-o", upper}, 0, ""},
+      {{"chart", "--format", "pdf", "-o", other}, 0, ""},
+  });
+  EXPECT_EQ(read_file(svg).rfind("<?xml", 0), 0u);
+  EXPECT_EQ(read_file(other).rfind("%PDF", 0), 0u);
+  const ProcessResult piped = run_iglic({"chart", "--format", "pdf", "-o", "-"});
+  EXPECT_EQ(piped.exit_status, 0);
+  EXPECT_EQ(piped.standard_output.rfind("%PDF", 0), 0u);
+}
+
+// --help shows plain type names, and ranges and defaults as people write them.
+TEST(Help, ShowsCleanTypesRangesAndDefaults) {
+  for (const char* subcommand : {"classify", "plot", "analyze", "chart", "draw"}) {
+    const ProcessResult help = run_iglic({subcommand, "--help"});
+    EXPECT_EQ(help.exit_status, 0);
+    for (const char* raw : {"{", "|json", "FLOAT", "in [", "TEXT REQUIRED", "=800", ":"}) {
+      for (const std::string& line : lines_of(help.standard_output)) {
+        // Descriptions may hold such text; the option column (up to 30 columns) may not.
+        const std::string option_column = line.substr(0, std::min<std::size_t>(line.size(), 30));
+        const bool option_line = line.size() > 2 && line.rfind("  ", 0) == 0 &&
+                                 (line[2] == '-' || (line[2] >= 'A' && line[2] <= 'Z'));
+        if (!option_line) continue;
+        EXPECT_EQ(option_column.find(raw), std::string::npos)
+            << subcommand << ": " << line;
+      }
+    }
+  }
+  const ProcessResult plot = run_iglic({"plot", "--help"});
+  const std::string& text = plot.standard_output;
+  EXPECT_NE(text.find("  --width SIZE                Page width: pixels for PNG, points for "
+                      "SVG/PDF; 200 to 10000 (default 800)\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("  --scale FACTOR              PNG only: device pixels per pixel, e.g. 2 "
+                      "for a high-DPI display; 0.25 to 8 (default 1)\n"),
+            std::string::npos);
+  EXPECT_NE(text.find("  -f,--format FORMAT          png, svg or pdf: "), std::string::npos);
+  EXPECT_NE(text.find("  --input-format FORMAT       csv, jsonl or json: "), std::string::npos);
+  EXPECT_NE(text.find("  GRASPS REQUIRED             "), std::string::npos);
+  const ProcessResult classify = run_iglic({"classify", "--help"});
+  EXPECT_NE(classify.standard_output.find("  -f,--format FORMAT          text, csv, jsonl or "
+                                          "json: the output format (default: text for one"),
+            std::string::npos)
+      << classify.standard_output;
+}
+
+}  // namespace
+}  // namespace iglic::testing
