@@ -28,17 +28,23 @@ struct PlotOptions {
   bool objects{false};  ///< Read objects, whatever the content looks like.
 };
 
-// Adds each grasp to the chart as it is read; bad records follow classify's policy.
+// Adds each grasp to the chart as it is read; bad records follow classify's policy. A
+// grasp without a name is "grasp N", N its number among the input's records, bad ones
+// too, as the readers' messages name it ("grasps.csv:5: grasp 4: ..."), so that the
+// chart and a message about the same record agree even where --keep-going left some out.
 class ChartingVisitor : public io::GraspVisitor {
  public:
   ChartingVisitor(figure::ChartBuilder& builder, bool keep_going)
       : builder_(builder), keep_going_(keep_going) {}
 
   bool on_grasp(const io::GraspInput& input) override {
-    builder_.add_grasp(input.name.value_or(""), input.grasp);
+    ++records_;
+    const bool named = input.name && !input.name->empty();
+    builder_.add_grasp(named ? *input.name : "grasp " + std::to_string(records_), input.grasp);
     return true;
   }
   bool on_record_error(const io::RecordError& error) override {
+    ++records_;
     had_bad_record_ = true;
     print_error(error.message);
     return keep_going_;
@@ -52,6 +58,7 @@ class ChartingVisitor : public io::GraspVisitor {
   figure::ChartBuilder& builder_;
   bool keep_going_;
   bool had_bad_record_{false};
+  std::size_t records_{0};
 };
 
 // Puts each two-finger object's grasp on the chart, named after its object. What the

@@ -68,8 +68,9 @@ constexpr std::size_t kAbsent = static_cast<std::size_t>(-1);
 
 }  // namespace
 
-CsvTable::CsvTable(LineReader& reader, std::string_view source_name)
-    : reader_(reader), source_name_(source_name) {}
+CsvTable::CsvTable(LineReader& reader, std::string_view source_name,
+                   std::string_view record_noun)
+    : reader_(reader), source_name_(source_name), record_noun_(record_noun) {}
 
 std::optional<ReadOutcome> CsvTable::read_header(
     const CsvColumns& columns, const std::function<void(std::string_view)>& warn) {
@@ -136,6 +137,7 @@ CsvTable::Next CsvTable::next_record() {
     return Next::failed;
   }
   record_line_ = reader_.line_number();
+  ++record_number_;
   std::string_view record_text = line;
   CsvSplit split = split_csv_line(record_text, cells_, unquoted_);
   // A quoted cell may go on over the next lines (RFC 4180), up to the line limit.
@@ -174,7 +176,10 @@ CsvTable::Next CsvTable::next_record() {
 
 std::string_view CsvTable::cell(std::size_t column) const { return trim_cell(cells_[column]); }
 
-std::string CsvTable::record_place() const { return line_place(source_name_, record_line_); }
+std::string CsvTable::record_place() const {
+  return line_place(source_name_, record_line_) + ": " + std::string(record_noun_) + " " +
+         std::to_string(record_number_);
+}
 
 std::string CsvTable::cell_place(std::size_t column) const {
   return record_place() + ": column " + column_names_[column];

@@ -35,7 +35,8 @@ struct CsvColumns {
 /// says the end. Memory is bounded by the longest record, whatever the number of rows.
 class CsvTable {
  public:
-  CsvTable(LineReader& reader, std::string_view source_name);
+  /// `record_noun` names a record in messages, with its number: `grasp` -> `grasp 16`.
+  CsvTable(LineReader& reader, std::string_view source_name, std::string_view record_noun);
 
   /// Reads the header row, the first line that is not blank, and finds the known columns
   /// in it. An unknown column is passed over, with a warning through `warn` unless
@@ -66,9 +67,11 @@ class CsvTable {
   /// The cell of the current record in `column`, trimmed of blanks and unquoted; valid
   /// until the next call of next_record().
   std::string_view cell(std::size_t column) const;
-  /// The current record as messages name it, by its first line: `grasps.csv:17`.
+  /// The current record as messages name it, by its first line and by its number among
+  /// the records (bad ones too), from 1: `grasps.csv:17: grasp 16`.
   std::string record_place() const;
-  /// A cell of the current record as messages name it: `grasps.csv:17: column psi2`.
+  /// A cell of the current record as messages name it: `grasps.csv:17: grasp 16: column
+  /// psi2`.
   std::string cell_place(std::size_t column) const;
   /// After Next::bad_record: why, with the record's place.
   const std::string& problem() const { return problem_; }
@@ -78,6 +81,7 @@ class CsvTable {
  private:
   LineReader& reader_;
   std::string_view source_name_;
+  std::string_view record_noun_;
   std::vector<std::string> column_names_{};
   std::vector<KnownColumn> known_columns_{};
   std::vector<std::size_t> column_of_known_{};
@@ -87,6 +91,7 @@ class CsvTable {
   std::string unquoted_{};
   std::string spanning_record_{};
   std::size_t record_line_{0};
+  std::size_t record_number_{0};
   std::string problem_{};
   ReadOutcome failure_{};
 };

@@ -10,6 +10,10 @@ namespace iglic::io {
 namespace {
 
 // The field named `name` if the readers take it, else null.
+// A record in messages, "grasp 4" (the 4th of its input, bad ones too), as the chart names
+// a grasp without a name.
+constexpr std::string_view kGraspNoun = "grasp";
+
 const RecordField* input_field_named(std::string_view name) {
   const RecordField* field = record_field_named(name);
   return field != nullptr && field->input != FieldInput::none ? field : nullptr;
@@ -55,7 +59,7 @@ void GraspRecord::store_text(const RecordField& field, std::string_view text) {
 
 ReadOutcome read_grasp_table(LineReader& reader, std::string_view source_name,
                              GraspVisitor& visitor) {
-  CsvTable table(reader, source_name);
+  CsvTable table(reader, source_name, kGraspNoun);
   const CsvColumns columns{input_field_names(), required_field_names(), optional_field_names(),
                            is_output_field};
   if (auto failure = table.read_header(
@@ -103,6 +107,17 @@ std::string GraspJsonReader::record_shape() const {
 void GraspJsonReader::begin_record(const JsonPosition& position) {
   record_.clear();
   record_position_ = position;
+  ++record_number_;
+  record_begun_ = true;
+}
+
+std::string GraspJsonReader::record_place(std::string_view position) const {
+  return std::string(position) + ": " + std::string(kGraspNoun) + " " +
+         std::to_string(record_number_);
+}
+
+void GraspJsonReader::fault(std::string place, std::string problem) {
+  record_.fail(record_place(place) + ": " + problem);
 }
 
 void GraspJsonReader::scalar(const JsonScalar& scalar, const JsonPath& path,
@@ -114,7 +129,7 @@ void GraspJsonReader::scalar(const JsonScalar& scalar, const JsonPath& path,
     return;
   }
   if (scalar.kind == JsonScalar::Kind::null && field->input == FieldInput::optional) return;
-  const auto where = [&] { return position.text() + ": " + path.text(); };
+  const auto where = [&] { return record_place(position.text()) + ": " + path.text(); };
   if (field->type == FieldType::text) {
     if (scalar.kind == JsonScalar::Kind::string) {
       record_.store_text(*field, scalar.text);
@@ -141,7 +156,8 @@ JsonNext GraspJsonReader::begin_container(JsonContainer container, const JsonPat
   // them, and passed over as the value of any other key.
   const std::string_view key = path.last().key;
   if (input_field_named(key) != nullptr) {
-    record_.fail(position.text() + ": " + path.text() + " must be a number or a string, not " +
+    record_.fail(record_place(position.text()) + ": " + path.text() +
+                 " must be a number or a string, not " +
                  (container == JsonContainer::object ? "an object" : "an array"));
   } else {
     warn_about_unknown_key(key, position);
@@ -151,20 +167,24 @@ JsonNext GraspJsonReader::begin_container(JsonContainer container, const JsonPat
 
 void GraspJsonReader::end_record(const JsonPath& path, const JsonPosition&) {
   finished_ = record_.finish(
-      [&] { return record_position_.text() + ": " + path.text(); },
+      [&] { return record_place(record_position_.text()) + ": " + path.text(); },
       [&](const RecordField& field) {
-        return field_positions_[field_index(field)].text() + ": " + path.text() + "." +
-               std::string(field.name);
+        return record_place(field_positions_[field_index(field)].text()) + ": " + path.text() +
+               "." + std::string(field.name);
       });
 }
 
 bool GraspJsonReader::hand_over() {
+  record_begun_ = false;
   return finished_ ? visitor_.on_grasp(*finished_) : visitor_.on_record_error(record_.error());
 }
 
-bool GraspJsonReader::hand_over_unreadable(std::string message) {
+bool GraspJsonReader::hand_over_unreadable(std::string place, std::string problem) {
+  // A line of broken JSON may have begun as a record; an array element that is no object
+  // never did.
+  if (!std::exchange(record_begun_, false)) ++record_number_;
   RecordError error;
-  error.message = std::move(message);
+  error.message = record_place(place) + ": " + problem;
   return visitor_.on_record_error(error);
 }
 

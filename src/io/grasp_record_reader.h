@@ -107,12 +107,15 @@ class GraspJsonReader final : public JsonRecordReader {
               const JsonPosition& position) override;
   JsonNext begin_container(JsonContainer container, const JsonPath& path,
                            const JsonPosition& position) override;
-  void fault(std::string message) override { record_.fail(std::move(message)); }
+  void fault(std::string place, std::string problem) override;
   void end_record(const JsonPath& path, const JsonPosition& position) override;
   bool hand_over() override;
-  bool hand_over_unreadable(std::string message) override;
+  bool hand_over_unreadable(std::string place, std::string problem) override;
 
  private:
+  // `position` and the record's number: `grasps.json:3:12: grasp 2`.
+  std::string record_place(std::string_view position) const;
+
   void warn_about_unknown_key(std::string_view key, const JsonPosition& position);
 
   GraspVisitor& visitor_;
@@ -121,6 +124,9 @@ class GraspJsonReader final : public JsonRecordReader {
   GraspRecord record_{};
   const GraspInput* finished_{nullptr};
   JsonPosition record_position_{};
+  // The records so far, bad ones too: the current one's number, from 1.
+  std::size_t record_number_{0};
+  bool record_begun_{false};  // begun and not yet handed over
   // Where each numeric field's value is, for a value the model refuses.
   std::array<JsonPosition, kRecordFields.size()> field_positions_{};
 };

@@ -23,7 +23,7 @@ bool read_json_line(StreamHandler& handler, JsonRecordReader& records, std::stri
   handler.start_line(line_number);
   return Json::sax_parse(line.begin(), line.end(), &handler)
              ? records.hand_over()
-             : records.hand_over_unreadable(handler.invalid_message());
+             : records.hand_over_unreadable(handler.invalid_place(), handler.invalid_problem());
 }
 
 }  // namespace

@@ -120,17 +120,18 @@ class JsonRecordReader {
   virtual void end_container(JsonContainer container, const JsonPath& path,
                              const JsonPosition& position);
   /// What the stream found wrong in the record being read: a key that appears twice.
-  /// `message` names the place.
-  virtual void fault(std::string message) = 0;
+  /// `place` is where (`grasps.json:3:12`), `problem` what (`$.grasps[2].psi1 appears
+  /// twice`); the reader words the message, so that it may name its record between them.
+  virtual void fault(std::string place, std::string problem) = 0;
   /// The record's `}` is at `position`; `path` is the record's own.
   virtual void end_record(const JsonPath& path, const JsonPosition& position) = 0;
 
   /// Hands over the record last ended. Returns false to stop reading.
   virtual bool hand_over() = 0;
   /// Hands over, as a bad record, what was read where a record belongs but is none: not
-  /// an object, or a line of broken JSON. `message` names the place. Returns false to stop
-  /// reading.
-  virtual bool hand_over_unreadable(std::string message) = 0;
+  /// an object, or a line of broken JSON: at `place`, `problem`, as for fault(). Returns
+  /// false to stop reading.
+  virtual bool hand_over_unreadable(std::string place, std::string problem) = 0;
 };
 
 /// Reads a document's settings: the top-level keys it knows, other than the records

@@ -49,7 +49,7 @@ bool StreamHandler::key(string_t& key) {
   if (frame.owner == Owner::setting) {
     return !repeated || invalid(position, path().text() + " appears twice");
   }
-  if (repeated) records_.fault(position.text() + ": " + path().text() + " appears twice");
+  if (repeated) records_.fault(position.text(), path().text() + " appears twice");
   key_value_expected_ = true;
   return true;
 }
@@ -59,6 +59,7 @@ bool StreamHandler::parse_error(std::size_t byte_position, const std::string& la
   invalid_message_ = current_position().text();
   // In a line of JSON Lines the parser's byte position is the column.
   if (mode_ == Mode::lines) invalid_message_.append(":").append(std::to_string(byte_position));
+  invalid_place_size_ = invalid_message_.size();
   invalid_message_.append(": ");
   // A number too large for a double (id 406, "[json.exception.out_of_range.406] number
   // overflow parsing '1e400'") is a bad value, worded as the CSV reader words it.
@@ -106,6 +107,7 @@ JsonPath StreamHandler::path(std::size_t root_depth) const {
 
 bool StreamHandler::invalid(const JsonPosition& position, std::string_view message) {
   invalid_message_ = position.text();
+  invalid_place_size_ = invalid_message_.size();
   invalid_message_.append(": ").append(message);
   return false;
 }
@@ -252,7 +254,7 @@ bool StreamHandler::on_end() {
 
 bool StreamHandler::hand_over_unreadable(const JsonPosition& position,
                                          std::string_view found) {
-  if (!records_.hand_over_unreadable(position.text() + ": " + path().text() + " must be a " +
+  if (!records_.hand_over_unreadable(position.text(), path().text() + " must be a " +
                                      std::string(records_.record_name()) + ", not " +
                                      std::string(found))) {
     stopped_by_reader_ = true;

@@ -3,6 +3,7 @@
 // events, for a document or one line of JSON Lines, turned into the record reader's and the
 // settings reader's calls, with paths, positions and the stream's own messages.
 
+#include <algorithm>
 #include <charconv>
 #include <cstddef>
 #include <string>
@@ -51,6 +52,11 @@ class StreamHandler : public nlohmann::json_sax<nlohmann::json> {
   bool stopped_by_reader() const { return stopped_by_reader_; }
   bool saw_records() const { return saw_records_; }
   const std::string& invalid_message() const { return invalid_message_; }
+  /// invalid_message() in its two parts: where, and what is wrong there.
+  std::string invalid_place() const { return invalid_message_.substr(0, invalid_place_size_); }
+  std::string invalid_problem() const {
+    return invalid_message_.substr(std::min(invalid_message_.size(), invalid_place_size_ + 2));
+  }
 
   bool null() override { return on_scalar({JsonScalar::Kind::null}); }
   bool boolean(bool) override { return on_scalar({JsonScalar::Kind::boolean}); }
@@ -179,6 +185,7 @@ class StreamHandler : public nlohmann::json_sax<nlohmann::json> {
   bool one_record_allowed_{false};
   JsonPosition document_start_{};
   std::string invalid_message_{};
+  std::size_t invalid_place_size_{0};
 };
 
 }  // namespace iglic::io

@@ -243,9 +243,9 @@ bool ObjectJsonReader::hand_over() {
   return visitor_.on_object(object_, place_);
 }
 
-bool ObjectJsonReader::hand_over_unreadable(std::string message) {
+bool ObjectJsonReader::hand_over_unreadable(std::string place, std::string problem) {
   RecordError error;
-  error.message = std::move(message);
+  error.message = std::move(place) + ": " + problem;
   return visitor_.on_record_error(error);
 }
 

@@ -29,10 +29,12 @@ class ObjectJsonReader final : public JsonRecordReader {
                            const JsonPosition& position) override;
   void end_container(JsonContainer container, const JsonPath& path,
                      const JsonPosition& position) override;
-  void fault(std::string message) override { fail(std::move(message), {}); }
+  void fault(std::string place, std::string problem) override {
+    fail(std::move(place) + ": " + problem, {});
+  }
   void end_record(const JsonPath& path, const JsonPosition& position) override;
   bool hand_over() override;
-  bool hand_over_unreadable(std::string message) override;
+  bool hand_over_unreadable(std::string place, std::string problem) override;
 
  private:
   // A point as its coordinates come in: [x, y].

@@ -119,7 +119,8 @@ TEST(ClassifyStream, BadRowStopsAfterTheGoodRows) {
       "psi1,psi2,ratio\npi,0,0.5\npi,abc,0.5\npi,0,0.6\n");
   EXPECT_EQ(result.exit_status, 2);
   EXPECT_EQ(lines_of(result.standard_output).size(), 2u);
-  EXPECT_TRUE(contains(result.standard_error, "iglic: <stdin>:3: column psi2: \"abc\" is not an angle"));
+  EXPECT_TRUE(contains(result.standard_error,
+                       "iglic: <stdin>:3: grasp 2: column psi2: \"abc\" is not an angle"));
 }
 
 // With --keep-going the bad row gets an `error` row and the run goes on; status still 2.

@@ -126,6 +126,27 @@ TEST(Plot, BadRecordLeavesTheOutputAlone) {
   EXPECT_TRUE(is_png(read_file(output)));
 }
 
+// A message about a record and the chart name a grasp alike: "grasp N" is its number among
+// the input's records, bad ones too, so that with --keep-going the slide note's "grasp 3"
+// is the record the messages would call grasp 3, not the second good one.
+TEST(Plot, ChartAndMessagesNumberGraspsAlike) {
+  const std::string directory = make_scratch_directory("PlotNumbersGraspsAlike");
+  const std::string input = directory + "/grasps.csv";
+  write_file(input, "psi1,psi2,ratio\npi,0,0.5\npi,abc,0.5\n0.3,0.2,0.5\n");
+  const std::string path = directory + "/grasps.pdf";
+  const ProcessResult result = run_iglic({"plot", input, "--keep-going", "-o", path});
+  EXPECT_EQ(result.exit_status, 2);
+  EXPECT_EQ(result.standard_error,
+            "iglic: " + input +
+                ":3: grasp 2: column psi2: \"abc\" is not an angle (write radians as -0.785, "
+                "degrees as -45deg, or a multiple of pi as -pi/4)\n");
+  std::string text;
+  ASSERT_EQ(run_shell("pdftotext " + path + " -", text), 0);
+  EXPECT_TRUE(std::regex_search(text, std::regex("(^|\n)grasp 1\n"))) << text;  // its marker
+  EXPECT_TRUE(std::regex_search(text, std::regex("(^|\n)grasp 3\n"))) << text;  // the slide
+  EXPECT_FALSE(contains(text, "grasp 2")) << text;
+}
+
 // An empty grasp list draws the bare chart and says so on standard error.
 TEST(Plot, EmptyGraspListDrawsTheBareChart) {
   const std::string directory = make_scratch_directory("PlotEmpty");

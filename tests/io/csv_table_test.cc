@@ -18,7 +18,7 @@ CsvColumns two_columns() {
 
 // A table over `text` with its header read against two_columns().
 struct Table {
-  explicit Table(const std::string& text) : input(text), reader(input.fd()), table(reader, "t") {
+  explicit Table(const std::string& text) : input(text), reader(input.fd()), table(reader, "t", "row") {
     header = table.read_header(two_columns(), [this](std::string_view message) {
       warnings.emplace_back(message);
     });
@@ -42,7 +42,7 @@ TEST(CsvTable, FindsKnownColumnsAndReadsCellsByColumn) {
   ASSERT_EQ(t.table.next_record(), CsvTable::Next::record);
   EXPECT_EQ(t.table.cell(t.table.column_of(0)), "1");
   EXPECT_EQ(t.table.cell(t.table.column_of(1)), "2");
-  EXPECT_EQ(t.table.cell_place(2), "t:2: column a");
+  EXPECT_EQ(t.table.cell_place(2), "t:2: row 1: column a");
   EXPECT_EQ(t.table.next_record(), CsvTable::Next::end);
 }
 
@@ -74,10 +74,10 @@ TEST(CsvTable, QuotedCellsSpanLines) {
   Table t("a,b\n\"x, \"\"y\"\"\nz\",1\n\n  \n3,4\n");
   ASSERT_EQ(t.table.next_record(), CsvTable::Next::record);
   EXPECT_EQ(t.table.cell(0), "x, \"y\"\nz");
-  EXPECT_EQ(t.table.record_place(), "t:2");
+  EXPECT_EQ(t.table.record_place(), "t:2: row 1");
   ASSERT_EQ(t.table.next_record(), CsvTable::Next::record);
   EXPECT_EQ(t.table.cell(0), "3");
-  EXPECT_EQ(t.table.record_place(), "t:6");
+  EXPECT_EQ(t.table.record_place(), "t:6: row 2");
 }
 
 // A record that cannot be split into the header's cells is one bad record, and reading
@@ -85,12 +85,12 @@ TEST(CsvTable, QuotedCellsSpanLines) {
 TEST(CsvTable, BadRecordsSayWhyAndReadingGoesOn) {
   Table t("a,b\n1\n1,\"2\" x\n1,2\n1,\"open\n");
   ASSERT_EQ(t.table.next_record(), CsvTable::Next::bad_record);
-  EXPECT_EQ(t.table.problem(), "t:2: 1 cells, but the header has 2 columns");
+  EXPECT_EQ(t.table.problem(), "t:2: row 1: 1 cells, but the header has 2 columns");
   ASSERT_EQ(t.table.next_record(), CsvTable::Next::bad_record);
-  EXPECT_EQ(t.table.problem(), "t:3: misplaced quote (a quoted cell must be the whole cell)");
+  EXPECT_EQ(t.table.problem(), "t:3: row 2: misplaced quote (a quoted cell must be the whole cell)");
   EXPECT_EQ(t.table.next_record(), CsvTable::Next::record);
   ASSERT_EQ(t.table.next_record(), CsvTable::Next::bad_record);
-  EXPECT_EQ(t.table.problem(), "t:5: a quoted cell is not closed before the end of the input");
+  EXPECT_EQ(t.table.problem(), "t:5: row 4: a quoted cell is not closed before the end of the input");
   EXPECT_EQ(t.table.next_record(), CsvTable::Next::end);
 }
 
@@ -106,7 +106,7 @@ TEST(CsvTable, LinesAndRecordsOverTheLimitEndReading) {
   Table long_record(spanning);
   ASSERT_EQ(long_record.table.next_record(), CsvTable::Next::failed);
   EXPECT_EQ(long_record.table.failure().message,
-            "t:2: record longer than " + std::to_string(kLongestLine) + " bytes");
+            "t:2: row 1: record longer than " + std::to_string(kLongestLine) + " bytes");
 }
 
 }  // namespace

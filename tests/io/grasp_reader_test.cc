@@ -74,9 +74,9 @@ TEST(CsvReader, BadCellsNameLineAndColumn) {
       read_text("psi1,psi2,ratio\npi,abc,0.5\npi,0,0.5\npi,0\n", InputFormat::csv);
   ASSERT_EQ(result.collected.errors.size(), 2u);
   EXPECT_EQ(result.collected.errors[0].message,
-            "in:2: column psi2: \"abc\" is not an angle (write radians as -0.785, degrees as "
+            "in:2: grasp 1: column psi2: \"abc\" is not an angle (write radians as -0.785, degrees as "
             "-45deg, or a multiple of pi as -pi/4)");
-  EXPECT_EQ(result.collected.errors[1].message, "in:4: 2 cells, but the header has 3 columns");
+  EXPECT_EQ(result.collected.errors[1].message, "in:4: grasp 3: 2 cells, but the header has 3 columns");
   EXPECT_EQ(result.collected.grasps.size(), 1u);
 }
 
@@ -85,7 +85,7 @@ TEST(CsvReader, TgRatioOutsideTheSupportIsARecordError) {
   const ReadResult result =
       read_text("psi1,psi2,ratio,tg_ratio\npi,0,0.5,-1.5\n", InputFormat::csv);
   ASSERT_EQ(result.collected.errors.size(), 1u);
-  EXPECT_EQ(result.collected.errors[0].message.rfind("in:2: column tg_ratio: -1.5 must lie", 0),
+  EXPECT_EQ(result.collected.errors[0].message.rfind("in:2: grasp 1: column tg_ratio: -1.5 must lie", 0),
             0u)
       << result.collected.errors[0].message;
 }
@@ -122,10 +122,11 @@ TEST(JsonLinesReader, ReadsObjectsAndReportsBadLines) {
   ASSERT_EQ(result.collected.grasps.size(), 1u);
   EXPECT_EQ(result.collected.grasps[0].grasp.psi1, 7 * kPi / 6);
   ASSERT_EQ(result.collected.errors.size(), 3u);
-  EXPECT_EQ(result.collected.errors[0].message, "in:2: $: missing ratio");
+  EXPECT_EQ(result.collected.errors[0].message, "in:2: grasp 2: $: missing ratio");
   EXPECT_EQ(result.collected.errors[1].message.rfind("in:3:", 0), 0u);
-  EXPECT_NE(result.collected.errors[1].message.find("invalid JSON"), std::string::npos);
-  EXPECT_EQ(result.collected.errors[2].message, "in:4: $.ratio must be a number");
+  EXPECT_NE(result.collected.errors[1].message.find(": grasp 3: invalid JSON"), std::string::npos)
+      << result.collected.errors[1].message;
+  EXPECT_EQ(result.collected.errors[2].message, "in:4: grasp 4: $.ratio must be a number");
 }
 
 // The JSON document streams its grasps and carries the chart settings beside them.
@@ -141,7 +142,7 @@ TEST(JsonDocumentReader, ReadsGraspsAndChartSettings) {
   EXPECT_TRUE(*result.outcome.settings.degrees);
   ASSERT_EQ(result.collected.grasps.size(), 1u);
   ASSERT_EQ(result.collected.errors.size(), 1u);
-  EXPECT_NE(result.collected.errors[0].message.find("$.grasps[1].psi2: \"x\" is not an angle"),
+  EXPECT_NE(result.collected.errors[0].message.find(": grasp 2: $.grasps[1].psi2: \"x\" is not an angle"),
             std::string::npos)
       << result.collected.errors[0].message;
   EXPECT_EQ(result.collected.errors[0].message.rfind("in:3:", 0), 0u);
@@ -195,7 +196,7 @@ TEST(CsvReader, QuotedCellsMayHaveBlanksAroundAndSpanLines) {
   EXPECT_EQ(*result.collected.grasps[0].name, "two\nline\nname");
   ASSERT_EQ(result.collected.errors.size(), 1u);
   // The record after the three-line one is on line 5.
-  EXPECT_EQ(result.collected.errors[0].message, "in:5: column ratio: \"abc\" is not a number");
+  EXPECT_EQ(result.collected.errors[0].message, "in:5: grasp 2: column ratio: \"abc\" is not a number");
 }
 
 // A quote left open to the end of the input is one bad record, named by its first line.
@@ -204,7 +205,7 @@ TEST(CsvReader, UnterminatedQuoteIsABadRecord) {
                                       InputFormat::csv);
   ASSERT_EQ(result.collected.errors.size(), 1u);
   EXPECT_EQ(result.collected.errors[0].message,
-            "in:2: a quoted cell is not closed before the end of the input");
+            "in:2: grasp 1: a quoted cell is not closed before the end of the input");
 }
 
 // An unknown key is skipped whatever its value, even an object or an array, with one
@@ -220,7 +221,7 @@ TEST(JsonLinesReader, UnknownKeysWithNestedValuesAreSkipped) {
   EXPECT_NE(result.collected.warnings[0].find("\"meta\""), std::string::npos);
   ASSERT_EQ(result.collected.errors.size(), 1u);
   EXPECT_EQ(result.collected.errors[0].message,
-            "in:3: $.psi1 must be a number or a string, not an array");
+            "in:3: grasp 3: $.psi1 must be a number or a string, not an array");
 }
 
 // A line with text after its object is one bad record: no result row for it.
@@ -230,7 +231,25 @@ TEST(JsonLinesReader, TextAfterTheObjectMakesTheLineBad) {
       InputFormat::jsonl);
   EXPECT_TRUE(result.collected.grasps.empty());
   ASSERT_EQ(result.collected.errors.size(), 1u);
-  EXPECT_NE(result.collected.errors[0].message.find("invalid JSON"), std::string::npos);
+  EXPECT_NE(result.collected.errors[0].message.find(": grasp 1: invalid JSON"), std::string::npos)
+      << result.collected.errors[0].message;
+}
+
+// A bad record is named by its number among the records, bad ones too, as the chart names
+// a grasp without a name: an element that is no object counts, a key twice is the record's.
+TEST(JsonDocumentReader, BadRecordsAreNumberedAmongAllRecords) {
+  const ReadResult result = read_text(
+      "{\"grasps\": [{\"psi1\": 3, \"psi2\": 0, \"ratio\": 0},\n"
+      "  5,\n"
+      "  {\"psi1\": 3, \"psi1\": 3, \"psi2\": 0, \"ratio\": 0},\n"
+      "  {\"psi1\": 3, \"psi2\": 0}]}\n",
+      InputFormat::json);
+  ASSERT_EQ(result.collected.grasps.size(), 1u);
+  ASSERT_EQ(result.collected.errors.size(), 3u);
+  EXPECT_EQ(result.collected.errors[0].message,
+            "in:2:5: grasp 2: $.grasps[1] must be a grasp object, not a number");
+  EXPECT_EQ(result.collected.errors[1].message, "in:3:21: grasp 3: $.grasps[2].psi1 appears twice");
+  EXPECT_EQ(result.collected.errors[2].message, "in:4:4: grasp 4: $.grasps[3]: missing ratio");
 }
 
 // Unknown keys warn once each, and at most twenty times, then once more to say so.

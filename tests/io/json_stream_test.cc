@@ -57,7 +57,9 @@ class RecordingReader final : public JsonRecordReader {
                      const JsonPosition&) override {
     events.push_back(relative(path) + (container == JsonContainer::object ? " }" : " ]"));
   }
-  void fault(std::string message) override { events.push_back("fault " + message); }
+  void fault(std::string place, std::string problem) override {
+    events.push_back("fault " + place + ": " + problem);
+  }
   void end_record(const JsonPath& path, const JsonPosition&) override {
     events.push_back("end " + path.text());
   }
@@ -70,8 +72,8 @@ class RecordingReader final : public JsonRecordReader {
     handed_over.push_back(record);
     return true;
   }
-  bool hand_over_unreadable(std::string message) override {
-    handed_over.push_back("unreadable " + message);
+  bool hand_over_unreadable(std::string place, std::string problem) override {
+    handed_over.push_back("unreadable " + place + ": " + problem);
     return true;
   }
 };
