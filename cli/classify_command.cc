@@ -72,17 +72,12 @@ std::optional<double> parse_flag(const std::optional<std::string>& text, std::st
 int classify_one(const ClassifyOptions& options) {
   if (!options.psi1 || !options.psi2 || !options.ratio) {
     // Name what is missing, so that one run tells all of it.
-    std::vector<std::string_view> missing;
-    if (!options.psi1) missing.push_back("--psi1");
-    if (!options.psi2) missing.push_back("--psi2");
-    if (!options.ratio) missing.push_back("--ratio");
-    std::string listed;
-    for (std::size_t i = 0; i < missing.size(); ++i) {
-      if (i > 0) listed += i + 1 == missing.size() ? " and " : ", ";
-      listed += missing[i];
-    }
+    std::vector<std::string> missing;
+    if (!options.psi1) missing.emplace_back("--psi1");
+    if (!options.psi2) missing.emplace_back("--psi2");
+    if (!options.ratio) missing.emplace_back("--ratio");
     const bool some_given = missing.size() < 3 || options.tg_ratio;
-    print_error("classify needs " + listed + (some_given ? " too" : "") +
+    print_error("classify needs " + list_text(missing, "and") + (some_given ? " too" : "") +
                 " (or --input FILE); see iglic classify --help");
     return kUsageError;
   }

@@ -9,13 +9,23 @@
 
 namespace iglic::cli {
 
-std::string choice_text(const std::vector<std::string>& choices) {
+std::string list_text(const std::vector<std::string>& items, std::string_view last_joint) {
   std::string text;
-  for (std::size_t i = 0; i < choices.size(); ++i) {
-    if (i > 0) text += i + 1 == choices.size() ? " or " : ", ";
-    text += choices[i];
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) {
+      if (i + 1 == items.size()) {
+        text.append(" ").append(last_joint).append(" ");
+      } else {
+        text.append(", ");
+      }
+    }
+    text += items[i];
   }
   return text;
+}
+
+std::string choice_text(const std::vector<std::string>& choices) {
+  return list_text(choices, "or");
 }
 
 std::string range_text(double smallest, double largest) {

@@ -13,6 +13,9 @@
 
 namespace iglic::cli {
 
+/// `items` as a sentence lists them: "a, b or c" for `last_joint` "or", "a and b" for "and".
+std::string list_text(const std::vector<std::string>& items, std::string_view last_joint);
+
 /// "png, svg or pdf".
 std::string choice_text(const std::vector<std::string>& choices);
 

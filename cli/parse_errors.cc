@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "iglic/io/text_quote.h"
+#include "option_checks.h"
 
 namespace iglic::cli {
 namespace {
@@ -43,13 +44,11 @@ std::string first_unplaced(const CLI::App& app) {
 }
 
 std::string subcommand_list(const CLI::App& top) {
-  std::string list;
-  const std::vector<const CLI::App*> subcommands = top.get_subcommands({});
-  for (std::size_t i = 0; i < subcommands.size(); ++i) {
-    if (i > 0) list += i + 1 == subcommands.size() ? " or " : ", ";
-    list += subcommands[i]->get_name();
+  std::vector<std::string> names;
+  for (const CLI::App* subcommand : top.get_subcommands({})) {
+    names.push_back(subcommand->get_name());
   }
-  return list;
+  return choice_text(names);
 }
 
 std::string unplaced_argument(const std::string& argument, const CLI::App& app,
