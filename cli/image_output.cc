@@ -51,7 +51,8 @@ void add_image_output_options(CLI::App& command, ImageOutputOptions& options) {
       ->check(number_from(render::kSmallestPage, render::kLargestPage))
       ->type_name("SIZE");
   command.add_option("--scale", options.scale,
-                     "PNG only: device pixels per pixel, e.g. 2 for a high-DPI display; " +
+                     "PNG only: device pixels per pixel, e.g. 2 for a high-DPI display (SVG and "
+                     "PDF ignore it, with a warning); " +
                          range_text(kSmallestScale, kLargestScale) + " (default " +
                          rounded_number(kDefaultScale, 7) + ")")
       ->check(number_from(kSmallestScale, kLargestScale))

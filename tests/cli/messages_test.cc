@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -216,9 +217,9 @@ TEST(Help, ShowsCleanTypesRangesAndDefaults) {
                       "SVG/PDF; 200 to 10000 (default 800)\n"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("  --scale FACTOR              PNG only: device pixels per pixel, e.g. 2 "
-                      "for a high-DPI display; 0.25 to 8 (default 1)\n"),
-            std::string::npos);
+  EXPECT_TRUE(std::regex_search(text, std::regex("\n  --scale FACTOR {14}PNG only: [^\n]*; 0\\.25 "
+                                                 "to 8 \\(default 1\\)\n")))
+      << text;
   EXPECT_NE(text.find("  -f,--format FORMAT          png, svg or pdf: "), std::string::npos);
   EXPECT_NE(text.find("  --input-format FORMAT       csv, jsonl or json: "), std::string::npos);
   EXPECT_NE(text.find("  GRASPS REQUIRED             "), std::string::npos);
