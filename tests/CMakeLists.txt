@@ -101,6 +101,11 @@ add_test(NAME includes_use_include_roots
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_includes.cmake)
 
+# scripts/random-grasps.sh, the input of the timing scripts and of the examples' pipelines,
+# writes only grasps that classify accepts, at both ends of awk's rand().
+add_test(NAME random_grasps_are_valid
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generators/random_grasps_test.sh $<TARGET_FILE:iglic>)
+
 # Output bytes are deliberate: every recorded run must hash as tests/golden/outputs.sha256.
 # Not in the sanitizer build: scripts/test.sh checks that its binary gives the Release
 # binary's bytes on the same runs (scripts/check-build-determinism.sh).

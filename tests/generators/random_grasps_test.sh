@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# scripts/random-grasps.sh writes valid grasps: the timing scripts and the examples pipe its
+# rows into classify, which must accept every one of them (exit status 0), so that a run
+# measures or shows the chart, not the handling of bad records.
+#
+# 1. A few thousand rows of its fixed seed classify with exit status 0, one result a row.
+# 2. Every tg_ratio lies strictly between -1 and 0 (docs/model.md, inequality (7)).
+# 3. At both ends of awk's rand(), [0, 1), every row is still valid: run with an awk whose
+#    rand() is 0, then just below 1. Negating rand() wrote tg_ratio -0 at its low end.
+#
+# Usage: tests/generators/random_grasps_test.sh IGLIC_BINARY
+set -euo pipefail
+[ $# -eq 1 ] || { echo "usage: $0 IGLIC_BINARY" >&2; exit 1; }
+iglic=$(realpath "$1")
+generator=$(realpath "$(dirname "$0")/../../scripts/random-grasps.sh")
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+failures=0
+fail() { echo "random-grasps: $*" >&2; failures=$((failures + 1)); }
+
+# classify_rows CSV: classify's exit status on CSV in $status, its output in
+# $scratch/results.csv and its messages in $scratch/stderr.
+classify_rows() {
+  status=0
+  "$iglic" classify --input "$1" --format csv > "$scratch/results.csv" 2> "$scratch/stderr" ||
+    status=$?
+}
+
+rows=5000
+"$generator" "$rows" > "$scratch/grasps.csv"
+classify_rows "$scratch/grasps.csv"
+if [ "$status" -eq 0 ]; then
+  results=$(($(wc -l < "$scratch/results.csv") - 1))
+  [ "$results" -eq "$rows" ] || fail "$rows rows gave $results results"
+else
+  fail "classify of $rows rows exited with status $status: $(head -n 3 "$scratch/stderr")"
+fi
+outside=$(awk -F, 'NR > 1 && !($4 > -1 && $4 < 0) { print NR ": " $4 }' "$scratch/grasps.csv")
+[ -z "$outside" ] || fail "tg_ratio outside (-1, 0) on lines: $(head -n 3 <<< "$outside")"
+
+# An awk whose rand() always returns one value, in a directory put first on PATH.
+real_awk=$(command -v awk)
+for value in 0 0.99999999999999989; do
+  mkdir -p "$scratch/awk-$value"
+  cat > "$scratch/awk-$value/awk" <<WRAPPER
+#!/usr/bin/env bash
+arguments=()
+for argument in "\$@"; do arguments+=("\${argument//rand()/$value}"); done
+exec "$real_awk" "\${arguments[@]}"
+WRAPPER
+  chmod +x "$scratch/awk-$value/awk"
+  PATH="$scratch/awk-$value:$PATH" "$generator" 3 > "$scratch/end.csv"
+  classify_rows "$scratch/end.csv"
+  [ "$status" -eq 0 ] ||
+    fail "with rand() = $value, classify exited with status $status: $(head -n 1 "$scratch/stderr")"
+done
+
+if [ "$failures" -gt 0 ]; then exit 1; fi
+echo "random-grasps: $rows rows and both ends of rand() classify with exit status 0"
