@@ -101,6 +101,13 @@ add_test(NAME includes_use_include_roots
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_includes.cmake)
 
+# Every example of README.md, docs/*.md (globbed when the test runs) and the help runs as
+# written in a copy of the project's inputs, with the exit status it states (see
+# scripts/check-examples.sh for which lines are examples and the "# exits N" convention).
+add_test(NAME documented_examples_run
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-examples.sh $<TARGET_FILE:iglic>)
+set_tests_properties(documented_examples_run PROPERTIES TIMEOUT 300)
+
 # scripts/random-grasps.sh, the input of the timing scripts and of the examples' pipelines,
 # writes only grasps that classify accepts, at both ends of awk's rand().
 add_test(NAME random_grasps_are_valid
