@@ -14,9 +14,9 @@
 # An example whose first word is `iglic` or a path under scripts/ is run; one that pipes
 # into iglic from any other command fails, since the reader cannot paste it.
 #
-# How an example runs: in a fresh temporary directory holding copies of samples/ and
-# scripts/, with the built iglic first on PATH, under bash; so the source tree is never
-# written and every file an example names (fig7.png, out.json, ...) lands in that directory.
+# How an example runs: in a fresh temporary copy of the source tree (builds and .git left
+# out), with the built iglic first on PATH, under bash; so the source tree is never written
+# and every file an example names (fig7.png, out.json, ...) lands in that copy.
 # It passes when it exits with status 0, or with the status its trailing comment gives as
 # "# exits N" (`iglic classify --psi1 pi   # exits 1: --psi2 and --ratio are missing`), and
 # every command of a pipeline before the last exits with 0 or, as `head` closes the pipe
@@ -43,6 +43,9 @@ trap 'rm -rf "$scratch"' EXIT
 mkdir "$scratch/bin"
 ln -s "$binary" "$scratch/bin/iglic"
 touch "$scratch/started"
+# The tree each example gets a copy of: the sources, samples, scripts and docs.
+mkdir "$scratch/tree"
+find "$root" -mindepth 1 -maxdepth 1 ! -name .git ! -name 'build*' -exec cp -R {} "$scratch/tree/" \;
 
 examples=0
 failures=0
@@ -161,8 +164,7 @@ check_example() {
   fi
   local work
   work=$(mktemp -d "$scratch/example.XXXXXX")
-  mkdir "$work/root"
-  cp -R "$root/samples" "$root/scripts" "$work/root/"
+  cp -R "$scratch/tree" "$work/root"
   local status=0
   (cd "$work/root" && PIPE_STATUS_FILE="$work/pipe-status" PATH="$scratch/bin:$PATH" \
     timeout 60 bash -c "$command"$'\n''echo "${PIPESTATUS[*]}" > "$PIPE_STATUS_FILE"') \
