@@ -119,7 +119,7 @@ help_example_lines() {
     in_list && /^  [a-z]/ { print $1 }')
   local command
   for command in "" $subcommands; do
-    "$binary" $command --help | awk -v place="iglic${command:+ $command} --help" '
+    "$binary" ${command:+"$command"} --help | awk -v place="iglic${command:+ $command} --help" '
       /^Examples:/ { in_examples = 1; next }
       in_examples && /^[ \t]*$/ { in_examples = 0 }
       in_examples && /^[^ ]/ { in_examples = 0 }
@@ -166,6 +166,8 @@ check_example() {
   work=$(mktemp -d "$scratch/example.XXXXXX")
   cp -R "$scratch/tree" "$work/root"
   local status=0
+  # The example's shell writes its pipeline's statuses itself, hence the single quotes.
+  # shellcheck disable=SC2016
   (cd "$work/root" && PIPE_STATUS_FILE="$work/pipe-status" PATH="$scratch/bin:$PATH" \
     timeout 60 bash -c "$command"$'\n''echo "${PIPESTATUS[*]}" > "$PIPE_STATUS_FILE"') \
     < /dev/null > "$work/stdout" 2> "$work/stderr" || status=$?
