@@ -102,7 +102,7 @@ add_test(NAME includes_use_include_roots
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_includes.cmake)
 
 # Every example of README.md, docs/*.md (globbed when the test runs) and the help runs as
-# written in a copy of the project's inputs, with the exit status it states (see
+# written in a copy of the source tree, with the exit status it states (see
 # scripts/check-examples.sh for which lines are examples and the "# exits N" convention).
 add_test(NAME documented_examples_run
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-examples.sh $<TARGET_FILE:iglic>)
