@@ -102,6 +102,18 @@ add_test(NAME includes_use_include_roots
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_includes.cmake)
 
+# Every example of README.md, docs/*.md (globbed when the test runs) and the help runs as
+# written in a copy of the source tree, with the exit status it states (see
+# scripts/check-examples.sh for which lines are examples and the "# exits N" convention).
+add_test(NAME documented_examples_run
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-examples.sh $<TARGET_FILE:iglic>)
+set_tests_properties(documented_examples_run PROPERTIES TIMEOUT 300)
+
+# scripts/random-grasps.sh, the input of the timing scripts and of the examples' pipelines,
+# writes only grasps that classify accepts, at both ends of awk's rand().
+add_test(NAME random_grasps_are_valid
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generators/random_grasps_test.sh $<TARGET_FILE:iglic>)
+
 # Output bytes are deliberate: every recorded run must hash as tests/golden/outputs.sha256.
 # Not in the sanitizer build: scripts/test.sh checks that its binary gives the Release
 # binary's bytes on the same runs (scripts/check-build-determinism.sh).
