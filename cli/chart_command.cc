@@ -54,6 +54,7 @@ int run_chart(const ChartCommandOptions& options) {
     }
   }
 
+  if (!chart_page_is_legible(options.image)) return kUsageError;
   const std::optional<ImageDestination> destination = image_destination(options.image, "chart");
   if (!destination) return kUsageError;
   OutputTarget target(destination->path);

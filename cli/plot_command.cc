@@ -113,6 +113,7 @@ int run_plot(const PlotOptions& options) {
     print_error(why);
     return kUsageError;
   }
+  if (!chart_page_is_legible(image)) return kUsageError;
   if (from_stdin && !image.output) {
     print_error("plotting standard input needs -o FILE (or -o - for standard output)");
     return kUsageError;

@@ -65,6 +65,7 @@ iglic_add_test(io_tests
 target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 iglic_add_test(render_tests
   SOURCES render/canvas_test.cc
+          render/chart_layout_test.cc
           render/chart_renderer_test.cc
           render/object_diagram_renderer_test.cc
           render/style_test.cc

@@ -54,11 +54,25 @@ std::vector<ChartPoint> label_anchors(double ratio) {
   return anchors;
 }
 
+// The edge that every point of `points` lies within kEdgeHuggingDistance of, if any.
+ChartEdge edge_hugged(const std::vector<ChartPoint>& points) {
+  const auto within = [&](double edge) {
+    return std::all_of(points.begin(), points.end(), [&](const ChartPoint& point) {
+      return std::abs(point.psi1 - edge) <= kEdgeHuggingDistance;
+    });
+  };
+  if (within(kChartPsi1Min)) return ChartEdge::bottom;
+  if (within(kChartPsi1Max)) return ChartEdge::top;
+  return ChartEdge::none;
+}
+
 ChartCurve make_curve(double ratio, int digits) {
   std::vector<std::string> labels;
   if (ratio == 0.0) labels.push_back("r = 0 (diagonal)");
   labels.push_back(curve_label(ratio, digits));
-  return ChartCurve{ratio, sample_curve(ratio), std::move(labels), label_anchors(ratio)};
+  std::vector<ChartPoint> points = sample_curve(ratio);
+  const ChartEdge edge = edge_hugged(points);
+  return ChartCurve{ratio, std::move(points), std::move(labels), label_anchors(ratio), edge};
 }
 
 std::string angle_text(double radians, bool degrees) {

@@ -427,6 +427,23 @@ void Canvas::show_labels(std::span<const Label> labels) {
   }
 }
 
+PageLayout paint_scaled(Canvas& canvas, const PageOptions& page, double factor,
+                        const std::function<PageLayout(const PageOptions& drawn)>& paint) {
+  PageOptions drawn = page;
+  drawn.width /= factor;
+  drawn.height /= factor;
+  cairo_save(canvas.cairo());
+  cairo_scale(canvas.cairo(), factor, factor);
+  PageLayout layout = paint(drawn);
+  cairo_restore(canvas.cairo());
+  const auto scaled = [&](const Box& box) {
+    return Box{box.x0 * factor, box.y0 * factor, box.x1 * factor, box.y1 * factor};
+  };
+  layout.frame = scaled(layout.frame);
+  for (Box& box : layout.labels) box = scaled(box);
+  return layout;
+}
+
 // ---- legend panel -----------------------------------------------------------------------
 
 LegendPanel::LegendPanel(Canvas& canvas, const Box& column, double bottom,

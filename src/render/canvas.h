@@ -174,6 +174,12 @@ class Canvas {
   bool font_bold_{};
 };
 
+/// Draws what `paint` lays out on a page `factor` times smaller than `page`, enlarged by
+/// `factor` (below 1, shrunk): text, lines and markers grow with the page as the layout
+/// does. The layout returned is in `page`'s units.
+PageLayout paint_scaled(Canvas& canvas, const PageOptions& page, double factor,
+                        const std::function<PageLayout(const PageOptions& drawn)>& paint);
+
 /// A legend drawn down a column of the page: headings, entries with a symbol, and a note
 /// when not every entry fitted. The box of every text it draws, and at the end the whole
 /// panel's box, go to `labels`.
@@ -186,6 +192,13 @@ class LegendPanel {
   /// than one column, the entries that find no room in one go on at the top of the next.
   LegendPanel(Canvas& canvas, const Box& column, double bottom, std::vector<Box>& labels,
               std::size_t columns = 1);
+
+  /// The height a heading and an entry take, without and with a description, and the
+  /// padding above the first line and below the last: what a layout reserves for a panel.
+  static constexpr double kHeadingHeight = 19;
+  static constexpr double kEntryHeight = 17;
+  static constexpr double kDescribedEntryHeight = 30;
+  static constexpr double kPadding = 4;
 
   /// Starts a section headed `text`; false, drawing nothing, if it has no room.
   bool heading(const std::string& text);

@@ -5,6 +5,9 @@
 // covers data. A few grasps are drawn over the curves, which step back in grey; a crowd is
 // drawn under them, and the curves keep a white halo to read on it.
 
+#include <string>
+#include <vector>
+
 #include "iglic/figure/chart_figure.h"
 #include "iglic/render/surface.h"
 
@@ -14,6 +17,25 @@ namespace iglic::render {
 /// frame is the plot, its window the chart's square (kChartPsi2Min..kChartPsi2Max across,
 /// kChartPsi1Min..kChartPsi1Max up), its labels the boxes of what is drawn outside the
 /// frame: tick labels, axis titles, the title, the legend.
-PageLayout paint_chart(Canvas& canvas, const figure::Chart& chart, const PageOptions& page);
+/// How much larger than at kNominalChartWidth by kNominalChartHeight the chart's text,
+/// lines and markers are drawn on `page`.
+double chart_drawing_scale(const PageOptions& page);
+
+/// What the painter chose where the chart left it free, for a test to check: the title's
+/// lines and font size, the legend's headings and entries (shown, and left out for want of
+/// room), whether the legend went below the plot, and the curves left without a label on
+/// the plot (the legend names them).
+struct ChartReport {
+  std::vector<std::string> title_lines{};
+  double title_size{};
+  std::vector<std::string> headings{};
+  std::vector<std::string> shown{};
+  std::vector<std::string> left_out{};
+  bool legend_below{};
+  std::vector<double> unlabelled_ratios{};
+};
+
+PageLayout paint_chart(Canvas& canvas, const figure::Chart& chart, const PageOptions& page,
+                       ChartReport* report = nullptr);
 
 }  // namespace iglic::render

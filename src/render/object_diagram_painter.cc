@@ -320,20 +320,14 @@ PageLayout paint_object_diagram(Canvas& canvas, const figure::ObjectDiagram& dia
                                 DiagramKeyReport* key) {
   const double enlarge = std::max(1.0, std::min(page.width / kNominalDiagramWidth,
                                                 page.height / kNominalDiagramHeight));
-  PageOptions drawn = page;
-  drawn.width /= enlarge;
-  drawn.height /= enlarge;
-  cairo_save(canvas.cairo());
-  cairo_scale(canvas.cairo(), enlarge, enlarge);
   const std::size_t first = placed ? placed->size() : 0;
-  PageLayout layout = ObjectDiagramPainter(canvas, diagram, drawn, placed, key).draw();
-  cairo_restore(canvas.cairo());
-  const auto enlarged = [&](const Box& box) {
-    return Box{box.x0 * enlarge, box.y0 * enlarge, box.x1 * enlarge, box.y1 * enlarge};
-  };
-  layout.frame = enlarged(layout.frame);
-  for (Box& box : layout.labels) box = enlarged(box);
+  PageLayout layout = paint_scaled(canvas, page, enlarge, [&](const PageOptions& drawn) {
+    return ObjectDiagramPainter(canvas, diagram, drawn, placed, key).draw();
+  });
   if (placed) {
+    const auto enlarged = [&](const Box& box) {
+      return Box{box.x0 * enlarge, box.y0 * enlarge, box.x1 * enlarge, box.y1 * enlarge};
+    };
     for (std::size_t i = first; i < placed->size(); ++i) {
       PlacedDiagramLabel& label = (*placed)[i];
       label.box = enlarged(label.box);

@@ -1,11 +1,23 @@
 #include "style.h"
 
+#include <cmath>
+
 namespace iglic::render {
+
+double lightness(const Rgb& colour) {
+  // sRGB to linear light, its luminance Y (ITU-R BT.709 primaries), then CIE 1976 L*.
+  const auto linear = [](double c) {
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+  };
+  const double y = 0.2126 * linear(colour.red) + 0.7152 * linear(colour.green) +
+                   0.0722 * linear(colour.blue);
+  return y > 216.0 / 24389.0 ? 116.0 * std::cbrt(y) - 16.0 : y * 24389.0 / 27.0;
+}
 
 Rgb outcome_colour(Outcome outcome) {
   switch (outcome) {
-    case Outcome::jam: return hex(0x009E73);        // bluish green
-    case Outcome::break3: return hex(0x0072B2);     // blue
+    case Outcome::jam: return hex(0x7FD4B0);        // bluish green, lightened
+    case Outcome::break3: return hex(0x004B85);     // blue, darkened
     case Outcome::break4: return hex(0xD55E00);     // vermillion
     case Outcome::break34: return hex(0xCC79A7);    // reddish purple
     case Outcome::break3or4: return hex(0xE69F00);  // orange

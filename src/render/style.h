@@ -56,13 +56,23 @@ inline constexpr double kBackdropAlpha = 0.88;
 /// so their triangles point to the side that lifts.
 enum class Shape { square, triangle_left, triangle_right, diamond, circle, cross };
 
-/// The outcome's colour, from Okabe and Ito's colour-blind-safe palette; each outcome also
-/// has its own shape (outcome_shape), so a figure reads in greyscale too.
+/// The outcome's colour: the hues of Okabe and Ito's colour-blind-safe palette, with its
+/// bluish green lightened and its blue darkened so that jam (lightest), break4 and break3
+/// (darkest) also differ in lightness by at least kLightnessStep, and tell apart in
+/// greyscale even as dots. break34 and break3or4 lie in lightness between break4 and jam;
+/// each outcome also has its own shape (outcome_shape), which carries them in greyscale
+/// wherever markers are drawn whole.
 Rgb outcome_colour(Outcome outcome);
 /// The outcome's marker shape, different for every outcome.
 Shape outcome_shape(Outcome outcome);
 /// A legend's few words on what the outcome means on the chart.
 std::string_view outcome_description(Outcome outcome);
+
+/// The colour's CIE lightness L*, 0 (black) to 100 (white), as a greyscale print shows it.
+double lightness(const Rgb& colour);
+/// CIE L* (0 black to 100 white) at least this apart for jam, break4 and break3, and
+/// between the lightest of them and the white page.
+inline constexpr double kLightnessStep = 20;
 
 /// The order in which legends list outcomes (and crowds of markers are drawn): jams first,
 /// then the breaks, sliding last.
@@ -84,6 +94,43 @@ inline constexpr double kLabelFont = 11;
 inline constexpr double kLegendFont = 11;
 /// A legend entry's description and the legend's notes.
 inline constexpr double kLegendDescriptionFont = 10;
+
+// ---- the chart's page ------------------------------------------------------------------
+/// The page the chart is laid out for. A larger page draws all of it larger, text, lines
+/// and markers alike; a smaller one draws it smaller, but text no smaller than
+/// kSmallestChartTextScale of its size, with the layout adapting instead.
+inline constexpr double kNominalChartWidth = 800;
+inline constexpr double kNominalChartHeight = 600;
+/// 12 px tick labels become 9 px, about the smallest that stays legible on screen.
+inline constexpr double kSmallestChartTextScale = 0.75;
+/// The gap between the frame and its tick labels, and between those and the axis title
+/// across; the upward axis title's baseline keeps kPsi1TitleGap from its tick labels.
+inline constexpr double kTickLabelGap = 8;
+inline constexpr double kAxisTitleGap = 4;
+inline constexpr double kPsi1TitleGap = 10;
+/// Neighbouring tick labels keep at least this apart; closer, every second one is left
+/// off (its tick stays).
+inline constexpr double kTickLabelSpacing = 8;
+/// The title: the distance between its baselines when it takes two lines, and how small
+/// a long title may get before it is cut after a word.
+inline constexpr double kTitleLineHeight = 17;
+inline constexpr double kSmallestTitleFont = 10;
+/// The legend beside the plot: its share of the page's width, between these widths; a
+/// column narrower than kNarrowestDescribedLegend shows its entries' names only.
+inline constexpr double kLegendShare = 0.27;
+inline constexpr double kNarrowestLegend = 90;
+inline constexpr double kWidestLegend = 250;
+inline constexpr double kNarrowestDescribedLegend = 150;
+/// The legend goes below the plot when that leaves the plot this much larger (a portrait
+/// page), its sections side by side with this much between them.
+inline constexpr double kBelowLegendGain = 1.1;
+inline constexpr double kLegendColumnSpacing = 12;
+/// A curve's label set beside the curve keeps at least this from it, joined to it by a
+/// leader line this wide in the label's colour.
+inline constexpr double kCurveLeaderGap = 8;
+inline constexpr double kLeaderLineWidth = 0.8;
+/// The plot's side is never less than this.
+inline constexpr double kSmallestPlot = 40;
 
 // ---- lines ------------------------------------------------------------------------------
 /// The plot's frame and its ticks.

@@ -194,3 +194,30 @@ TEST(Chart, PdfPageAndDate) {
 
 }  // namespace
 }  // namespace iglic::testing
+
+namespace iglic::testing {
+namespace {
+
+// Below the smallest legible page the chart is refused, before anything is read or
+// written, with a message that names that size; at it, it is drawn.
+TEST(Plot, RefusesAPageTooSmallToBeLegible) {
+  const std::string directory = make_scratch_directory("PlotRefusesTooSmall");
+  const std::string path = directory + "/small.png";
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"chart", "--width", "299", "-o", path},
+        std::vector<std::string>{"plot", kFig7, "--width", "299.5", "--height", "900", "-o",
+                                 path}}) {
+    const ProcessResult result = run_iglic(args);
+    EXPECT_EQ(result.exit_status, 1);
+    EXPECT_TRUE(contains(result.standard_error, "at least --width 300 --height 200"))
+        << result.standard_error;
+    EXPECT_FALSE(exists(path));
+  }
+  const ProcessResult smallest =
+      run_iglic({"plot", kFig7, "--width", "300", "--height", "200", "-o", path});
+  EXPECT_EQ(smallest.exit_status, 0) << smallest.standard_error;
+  EXPECT_TRUE(is_png(read_file(path)));
+}
+
+}  // namespace
+}  // namespace iglic::testing

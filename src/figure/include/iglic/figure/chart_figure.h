@@ -32,6 +32,13 @@ inline constexpr std::size_t kMaxGraspCurves = 6;
 /// Grasps outside the chart named in the chart's note; the rest are counted.
 inline constexpr std::size_t kMaxListedSlides = 8;
 
+/// A chart edge that a curve can lie along, too close to it to be seen apart from it.
+enum class ChartEdge { none, bottom, top };
+
+/// Within this of an edge all across (radians of psi1, about 1% of the chart's height: a
+/// few pixels on any page), a curve cannot be seen apart from the edge.
+inline constexpr double kEdgeHuggingDistance = 0.03;
+
 /// A curve C of the chart with what it takes to label it.
 struct ChartCurve {
   double ratio{};                      ///< t2/t3.
@@ -42,6 +49,9 @@ struct ChartCurve {
   /// Where a label may sit on the curve, best first; a drawing layer takes the first one
   /// at which the label is legible and does without a label if there is none.
   std::vector<ChartPoint> label_anchors{};
+  /// The edge the curve lies along all across (large |r|: C tends to the bottom edge as
+  /// r grows, to the top as r falls), for a note; none for a curve that can be seen.
+  ChartEdge along_edge{ChartEdge::none};
 };
 
 /// A tick mark on an axis and its label.

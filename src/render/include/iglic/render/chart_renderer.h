@@ -13,9 +13,17 @@
 
 namespace iglic::render {
 
+/// The smallest page on which the chart stays legible (text no smaller than 9 px, the
+/// legend beside a plot of about 150 px): units of PageOptions.
+inline constexpr double kSmallestChartWidth = 300;
+inline constexpr double kSmallestChartHeight = 200;
+
 /// Draws `chart` on a fresh surface and encodes it. The layout's window is the chart's
 /// square (kChartPsi2Min..kChartPsi2Max across, kChartPsi1Min..kChartPsi1Max up).
-/// Precondition: width and height within [kSmallestPage, kLargestPage], scale in (0, 8].
+/// Text, lines and markers grow with the page beyond 800 by 600 and shrink, more slowly,
+/// on smaller pages, where the legend goes below the plot or loses its descriptions and
+/// tick labels thin out. Precondition: width within [kSmallestChartWidth, kLargestPage],
+/// height within [kSmallestChartHeight, kLargestPage], scale in (0, 8].
 RenderResult render_chart(const figure::Chart& chart, const PageOptions& page, ImageFormat format);
 
 /// The chart drawn into memory, as render_chart lays it out.
