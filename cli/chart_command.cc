@@ -7,6 +7,7 @@
 #include "chart_options.h"
 #include "exit_status.h"
 #include "iglic/figure/chart_figure.h"
+#include "iglic/render/chart_renderer.h"
 #include "image_output.h"
 #include "messages.h"
 #include "output_target.h"
@@ -54,7 +55,6 @@ int run_chart(const ChartCommandOptions& options) {
     }
   }
 
-  if (!chart_page_is_legible(options.image)) return kUsageError;
   const std::optional<ImageDestination> destination = image_destination(options.image, "chart");
   if (!destination) return kUsageError;
   OutputTarget target(destination->path);
@@ -72,7 +72,8 @@ Subcommand add_chart_command(CLI::App& app) {
                "4 can break");
   command.add_option("--ratio", options->ratio, "Draw the one curve C for this ratio t2/t3")
       ->type_name("R");
-  add_image_output_options(command, options->image);
+  add_image_output_options(command, options->image, render::kSmallestChartWidth,
+                           render::kSmallestChartHeight);
   add_chart_content_options(command, options->content);
   command.add_flag("--shade", options->content.shade,
                    "With one ratio: shade region B4 below its curve and say whether B3 holds");

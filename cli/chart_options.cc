@@ -1,8 +1,6 @@
 #include "chart_options.h"
 
-#include "iglic/core/number_format.h"
 #include "iglic/io/number_text.h"
-#include "iglic/render/chart_renderer.h"
 #include "messages.h"
 
 namespace iglic::cli {
@@ -45,27 +43,6 @@ std::optional<std::vector<double>> parse_ratio_list(const std::string& text,
     start = comma + 1;
   }
   return ratios;
-}
-
-namespace {
-
-std::string number_text(double value) {
-  std::string text;
-  append_number(text, value);
-  return text;
-}
-
-}  // namespace
-
-bool chart_page_is_legible(const ImageOutputOptions& image) {
-  if (image.width >= render::kSmallestChartWidth && image.height >= render::kSmallestChartHeight) {
-    return true;
-  }
-  print_error("a chart of " + number_text(image.width) + " x " + number_text(image.height) +
-              " would not be legible: give at least --width " +
-              number_text(render::kSmallestChartWidth) + " --height " +
-              number_text(render::kSmallestChartHeight));
-  return false;
 }
 
 int write_chart(const figure::Chart& chart, const ImageOutputOptions& image,

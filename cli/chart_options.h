@@ -31,10 +31,6 @@ std::optional<std::vector<double>> parse_ratio_list(const std::string& text,
 /// Parses one ratio, as parse_ratio_list does.
 std::optional<double> parse_ratio(const std::string& text, const std::string& flag);
 
-/// True if the page of `image` is at least the chart's smallest legible page; else says
-/// so, naming that size.
-bool chart_page_is_legible(const ImageOutputOptions& image);
-
 /// Draws `chart` on the page of `image` in `destination`'s format and writes it to
 /// `target`. Returns the exit status.
 int write_chart(const figure::Chart& chart, const ImageOutputOptions& image,

@@ -29,8 +29,8 @@ void warn_about_unused_scale(const ImageOutputOptions& options, render::ImageFor
 
 }  // namespace
 
-void add_image_output_options(CLI::App& command, ImageOutputOptions& options) {
-  const std::string page_range = range_text(render::kSmallestPage, render::kLargestPage);
+void add_image_output_options(CLI::App& command, ImageOutputOptions& options,
+                              double smallest_width, double smallest_height) {
   command.add_option("-o,--output", options.output,
                      "Write the image to FILE (.png, .svg or .pdf; - for standard output), "
                      "replacing it only when complete")
@@ -41,14 +41,16 @@ void add_image_output_options(CLI::App& command, ImageOutputOptions& options) {
       ->check(one_of({"png", "svg", "pdf"}))
       ->type_name("FORMAT");
   command.add_option("--width", options.width,
-                     "Page width: pixels for PNG, points for SVG/PDF; " + page_range +
-                         " (default " + rounded_number(options.width, 7) + ")")
-      ->check(number_from(render::kSmallestPage, render::kLargestPage))
+                     "Page width: pixels for PNG, points for SVG/PDF; " +
+                         range_text(smallest_width, render::kLargestPage) + " (default " +
+                         rounded_number(options.width, 7) + ")")
+      ->check(number_from(smallest_width, render::kLargestPage))
       ->type_name("SIZE");
   command.add_option("--height", options.height,
-                     "Page height, as --width; " + page_range + " (default " +
+                     "Page height, as --width; " +
+                         range_text(smallest_height, render::kLargestPage) + " (default " +
                          rounded_number(options.height, 7) + ")")
-      ->check(number_from(render::kSmallestPage, render::kLargestPage))
+      ->check(number_from(smallest_height, render::kLargestPage))
       ->type_name("SIZE");
   command.add_option("--scale", options.scale,
                      "PNG only: device pixels per pixel, e.g. 2 for a high-DPI display (SVG and "

@@ -24,8 +24,11 @@ struct ImageOutputOptions {
   std::optional<double> scale{};        ///< PNG device pixels per pixel; 1 unless given.
 };
 
-/// Adds -o, -f, --width, --height and --scale to `command`.
-void add_image_output_options(CLI::App& command, ImageOutputOptions& options);
+/// Adds -o, -f, --width, --height and --scale to `command`; the page may be no smaller
+/// than `smallest_width` by `smallest_height` (a figure's smallest legible page).
+void add_image_output_options(CLI::App& command, ImageOutputOptions& options,
+                              double smallest_width = render::kSmallestPage,
+                              double smallest_height = render::kSmallestPage);
 
 /// Where an image goes and in which format.
 struct ImageDestination {

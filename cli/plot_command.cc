@@ -11,6 +11,7 @@
 #include "iglic/io/grasp_reader.h"
 #include "iglic/io/object_reader.h"
 #include "iglic/io/streams.h"
+#include "iglic/render/chart_renderer.h"
 #include "image_output.h"
 #include "messages.h"
 #include "option_checks.h"
@@ -122,7 +123,6 @@ int run_plot(const PlotOptions& options) {
     print_error(why);
     return kUsageError;
   }
-  if (!chart_page_is_legible(image)) return kUsageError;
   if (from_stdin && !image.output) {
     print_error("plotting standard input needs -o FILE (or -o - for standard output)");
     return kUsageError;
@@ -221,7 +221,8 @@ Subcommand add_plot_command(CLI::App& app) {
                      "csv, jsonl or json: the input's format, where its extension does not tell")
       ->check(one_of({"csv", "jsonl", "json"}))
       ->type_name("FORMAT");
-  add_image_output_options(command, options->image);
+  add_image_output_options(command, options->image, render::kSmallestChartWidth,
+                           render::kSmallestChartHeight);
   add_chart_content_options(command, options->content);
   command.add_flag("--shade", options->content.shade,
                    "When every grasp on the chart has the same ratio: shade region B4 below its "

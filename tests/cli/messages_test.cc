@@ -96,11 +96,11 @@ TEST(ParseErrors, RefusedValuesNameWhatIsAccepted) {
   });
 }
 
-// A value that passes the check is taken as iglic reads numbers: "2e2" is 200.
+// A value that passes the check is taken as iglic reads numbers: "3e2" is 300.
 TEST(ParseErrors, CheckedNumbersAreReadAsIglicReadsNumbers) {
   const std::string directory = make_scratch_directory("CheckedNumbers");
   const ProcessResult result =
-      run_iglic({"chart", "--width", "2e2", "--height", "200", "-o", directory + "/c.svg"});
+      run_iglic({"chart", "--width", "3e2", "--height", "200", "-o", directory + "/c.svg"});
   EXPECT_EQ(result.exit_status, 0) << result.standard_error;
   EXPECT_EQ(result.standard_error, "");
 }

@@ -219,8 +219,8 @@ TEST(Chart, PdfPageAndDate) {
 namespace iglic::testing {
 namespace {
 
-// Below the smallest legible page the chart is refused, before anything is read or
-// written, with a message that names that size; at it, it is drawn.
+// Below the smallest legible page (300 x 200) the chart is refused, before anything is
+// read or written, with a message that names that size; at it, it is drawn.
 TEST(Plot, RefusesAPageTooSmallToBeLegible) {
   const std::string directory = make_scratch_directory("PlotRefusesTooSmall");
   const std::string path = directory + "/small.png";
@@ -230,7 +230,7 @@ TEST(Plot, RefusesAPageTooSmallToBeLegible) {
                                  path}}) {
     const ProcessResult result = run_iglic(args);
     EXPECT_EQ(result.exit_status, 1);
-    EXPECT_TRUE(contains(result.standard_error, "at least --width 300 --height 200"))
+    EXPECT_TRUE(contains(result.standard_error, "must be from 300 to 10000"))
         << result.standard_error;
     EXPECT_FALSE(exists(path));
   }
