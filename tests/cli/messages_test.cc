@@ -73,7 +73,7 @@ TEST(ParseErrors, EverySubcommandWordsCli11sErrorsAsItsOwn) {
 // Refused values are quoted, the accepted ones listed, and numbers written as people do.
 TEST(ParseErrors, RefusedValuesNameWhatIsAccepted) {
   expect_messages({
-      {{"chart", "--width", "150"}, 1, "iglic: --width: 150 must be from 200 to 10000\n"},
+      {{"chart", "--width", "150"}, 1, "iglic: --width: 150 must be from 300 to 10000\n"},
       {{"plot", "x.csv", "--height", "1e9"}, 1,
        "iglic: --height: 1e9 must be from 200 to 10000\n"},
       {{"chart", "--width", "abc"}, 1, "iglic: --width: \"abc\" is not a number\n"},
@@ -214,7 +214,7 @@ TEST(Help, ShowsCleanTypesRangesAndDefaults) {
   const ProcessResult plot = run_iglic({"plot", "--help"});
   const std::string& text = plot.standard_output;
   EXPECT_NE(text.find("  --width SIZE                Page width: pixels for PNG, points for "
-                      "SVG/PDF; 200 to 10000 (default 800)\n"),
+                      "SVG/PDF; 300 to 10000 (default 800)\n"),
             std::string::npos)
       << text;
   EXPECT_TRUE(std::regex_search(text, std::regex("\n  --scale FACTOR {14}PNG only: [^\n]*; 0\\.25 "
