@@ -343,7 +343,7 @@ Subcommand add_analyze_command(CLI::App& app) {
       "Examples:\n"
       "  iglic analyze samples/objects.json --format text\n"
       "  iglic analyze samples/objects.json --format csv -o analyses.csv\n"
-      "  generate-objects | iglic analyze - --input-format jsonl\n"
+      "  scripts/random-objects.sh 100 | iglic analyze - --input-format jsonl\n"
       "\n" + std::string(kExitStatusHelp));
   return {&command, [options] { return run_analyze(*options); }, {}};
 }

@@ -214,7 +214,7 @@ Subcommand add_classify_command(CLI::App& app) {
       "  iglic classify --psi1 pi --psi2 -pi/4 --ratio -0.75 --tg-ratio -0.5\n"
       "  iglic classify --psi1 210deg --psi2 45deg --ratio 0.7 --format json\n"
       "  iglic classify --input samples/paper-grasps.csv\n"
-      "  generate-grasps | iglic classify --input - --input-format csv | head\n"
+      "  scripts/random-grasps.sh 1000 | iglic classify --input - --input-format csv | head\n"
       "\n"
       + std::string(kExitStatusHelp));
   return {&command, [options] { return run_classify(*options); },

@@ -203,9 +203,9 @@ Subcommand add_draw_command(CLI::App& app) {
   add_image_output_options(command, options->image);
   command.footer(
       "Examples:\n"
-      "  iglic draw block.json -o block.png\n"
+      "  iglic draw samples/objects-block.json -o block.png\n"
       "  iglic draw samples/objects.json --object paper-example-16 -o p1.svg\n"
-      "  iglic draw objects.jsonl --object 2 --no-chart -o - > third.png\n"
+      "  iglic draw samples/objects.jsonl --object 2 --no-chart -o - > third.png\n"
       "\n"
       "The caption says what squeezing does: which support contact breaks and which way the\n"
       "object turns about the one that stays, or that it jams, lifts clear or slides. With\n"

@@ -239,7 +239,7 @@ Subcommand add_plot_command(CLI::App& app) {
       "  iglic plot samples/fig7.json -o fig7.png\n"
       "  iglic plot samples/paper-grasps.csv -o grasps.svg --degrees\n"
       "  iglic plot samples/objects.json -o objects.png\n"
-      "  generate-grasps | iglic plot - --input-format csv -o chart.pdf\n"
+      "  scripts/random-grasps.sh 1000 | iglic plot - --input-format csv -o chart.pdf\n"
       "\n"
       "Markers: jam square, break3 left-pointing triangle (contact 3, the left one, breaks),\n"
       "break4 right-pointing triangle, break34 diamond, break3or4 circle; grasps outside the\n"
