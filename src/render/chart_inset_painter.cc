@@ -54,7 +54,7 @@ class ChartInset {
     return page;
   }
   static Rgb curve_colour(const figure::GraspCurve& curve) {
-    return curve.outcome ? outcome_colour(*curve.outcome) : kMixedOutcomes;
+    return curve.outcome ? outcome_line_colour(*curve.outcome) : kMixedOutcomes;
   }
   void include(const Box& box) {
     drawn_ = {std::min(drawn_.x0, box.x0), std::min(drawn_.y0, box.y0),

@@ -265,7 +265,7 @@ class ChartPainter {
     return ratio == 0.0 ? kBlack : kCurve;
   }
   Rgb grasp_curve_colour(const figure::GraspCurve& curve) const {
-    return curve.outcome ? outcome_colour(*curve.outcome) : kMixedOutcomes;
+    return curve.outcome ? outcome_line_colour(*curve.outcome) : kMixedOutcomes;
   }
   double marker_size() const {
     switch (chart_.density) {

@@ -64,7 +64,7 @@ void draw_warning_ring(Canvas& canvas, PagePoint at) {
 }
 
 Rgb diagram_motion_colour(const figure::ObjectDiagram& diagram) {
-  return diagram.motion.outcome ? outcome_colour(*diagram.motion.outcome) : kQuietText;
+  return diagram.motion.outcome ? outcome_line_colour(*diagram.motion.outcome) : kQuietText;
 }
 
 void draw_diagram_key(Canvas& canvas, LegendPanel& key, const figure::ObjectDiagram& diagram,
@@ -123,7 +123,7 @@ void draw_diagram_key(Canvas& canvas, LegendPanel& key, const figure::ObjectDiag
                                      kMarkerOutlineWidth);
                 });
     }
-    const Rgb curve = outcomes.size() == 1 ? outcome_colour(outcomes.front()) : kMixedOutcomes;
+    const Rgb curve = outcomes.size() == 1 ? outcome_line_colour(outcomes.front()) : kMixedOutcomes;
     if (!diagram.chart->grasp_curves.empty()) {
       key.entry("C for r = t\u2082/t\u2083", "below C: 4 can break",
                 line_sample(canvas, curve, kDataCurveLineWidth, kLegendDashes));

@@ -63,6 +63,11 @@ enum class Shape { square, triangle_left, triangle_right, diamond, circle, cross
 /// each outcome also has its own shape (outcome_shape), which carries them in greyscale
 /// wherever markers are drawn whole.
 Rgb outcome_colour(Outcome outcome);
+/// The outcome's colour for lines and text (a grasp's curve C and its label, the motion's
+/// hollow arrow): outcome_colour, but jam's the palette's own bluish green, since the
+/// lightened one that tells jam's markers apart in greyscale is too pale to read as a thin
+/// line or as text on white.
+Rgb outcome_line_colour(Outcome outcome);
 /// The outcome's marker shape, different for every outcome.
 Shape outcome_shape(Outcome outcome);
 /// A legend's few words on what the outcome means on the chart.

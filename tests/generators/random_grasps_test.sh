@@ -7,6 +7,7 @@
 # 2. Every tg_ratio lies strictly between -1 and 0 (docs/model.md, inequality (7)).
 # 3. At both ends of awk's rand(), [0, 1), every row is still valid: run with an awk whose
 #    rand() is 0, then just below 1. Negating rand() wrote tg_ratio -0 at its low end.
+# 4. With a RATIO, every row has that ratio and the same angles and tg_ratio as without.
 #
 # Usage: tests/generators/random_grasps_test.sh IGLIC_BINARY
 set -euo pipefail
@@ -37,6 +38,14 @@ else
 fi
 outside=$(awk -F, 'NR > 1 && !($4 > -1 && $4 < 0) { print NR ": " $4 }' "$scratch/grasps.csv")
 [ -z "$outside" ] || fail "tg_ratio outside (-1, 0) on lines: $(head -n 3 <<< "$outside")"
+
+# 4.
+"$generator" 200 -0.6 > "$scratch/one-ratio.csv"
+"$generator" 200 > "$scratch/any-ratio.csv"
+other=$(awk -F, 'NR > 1 && $3 + 0 != -0.6 { print NR }' "$scratch/one-ratio.csv")
+[ -z "$other" ] || fail "with RATIO -0.6, lines $(head -n 3 <<< "$other") have another ratio"
+[ "$(cut -d, -f1,2,4 "$scratch/one-ratio.csv")" = "$(cut -d, -f1,2,4 "$scratch/any-ratio.csv")" ] ||
+  fail "RATIO changed the angles or tg_ratio"
 
 # An awk whose rand() always returns one value, in a directory put first on PATH.
 real_awk=$(command -v awk)

@@ -61,3 +61,20 @@ TEST(Style, HexColoursSplitIntoChannels) {
 
 }  // namespace
 }  // namespace iglic::render
+
+namespace iglic::render {
+namespace {
+
+// Lines and text in an outcome's colour are no paler than the palette's orange (L* 71),
+// the palest the figures draw lines in, even where the marker's fill is paler: jam's,
+// lightened for greyscale, keeps the palette's own green (L* 58) for lines.
+TEST(Style, LineColoursReadOnWhite) {
+  for (const Outcome outcome : kAllOutcomes) {
+    EXPECT_LE(lightness(outcome_line_colour(outcome)), 71) << outcome_name(outcome);
+  }
+  EXPECT_GT(lightness(outcome_colour(Outcome::jam)), 75);
+  EXPECT_LT(lightness(outcome_line_colour(Outcome::jam)), 60);
+}
+
+}  // namespace
+}  // namespace iglic::render
