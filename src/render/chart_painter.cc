@@ -427,13 +427,14 @@ class ChartPainter {
     return points.size() == 1 && segment_meets_box({x(points[0].psi2), y(points[0].psi1)},
                                                    {x(points[0].psi2), y(points[0].psi1)}, box);
   }
-  // True if `box` hides part of a curve other than `own` (none: of any curve).
-  bool hides_other_curve(const Box& box, const std::vector<ChartPoint>* own) const {
+  // True if `box` hides part of a curve other than `own`: one of another ratio, since a
+  // grasp's curve of a ratio in the family is drawn on top of the family's.
+  bool hides_other_curve(const Box& box, const figure::ChartCurve& own) const {
     for (const figure::ChartCurve& curve : chart_.family) {
-      if (&curve.points != own && crosses(box, curve.points)) return true;
+      if (curve.ratio != own.ratio && crosses(box, curve.points)) return true;
     }
     for (const figure::GraspCurve& curve : chart_.grasp_curves) {
-      if (&curve.curve.points != own && crosses(box, curve.curve.points)) return true;
+      if (curve.curve.ratio != own.ratio && crosses(box, curve.curve.points)) return true;
     }
     return false;
   }
@@ -452,7 +453,7 @@ class ChartPainter {
       }
     }
     if (placement.place_first_free(places, [&](const Label& label) {
-          return !hides_other_curve(grown(label.box, 1.0), &curve.points);
+          return !hides_other_curve(grown(label.box, 1.0), curve);
         })) {
       return true;
     }
@@ -462,8 +463,8 @@ class ChartPainter {
           curve.labels.back(), from.x, from.y, kHalfPi, kCurveLeaderGap, colour);
       const bool placed = placement.place_first_free(around, [&](const Label& label) {
         const PagePoint to = nearest_point(label.box, from);
-        return !hides_other_curve(grown(label.box, 1.0), nullptr) &&
-               !leader_crosses_other_curve(from, to, curve.points) &&
+        return !hides_other_curve(grown(label.box, 1.0), curve) &&
+               !crosses(label.box, curve.points) && !leader_crosses_other_curve(from, to, curve) &&
                !leader_hides_marker(from, to);
       });
       if (placed) {
@@ -476,9 +477,10 @@ class ChartPainter {
   }
   // A leader that crosses another curve would seem to name that one.
   bool leader_crosses_other_curve(PagePoint from, PagePoint to,
-                                  const std::vector<ChartPoint>& own) const {
-    const auto crossed = [&](const std::vector<ChartPoint>& points) {
-      if (&points == &own) return false;
+                                  const figure::ChartCurve& own) const {
+    const auto crossed = [&](const figure::ChartCurve& curve) {
+      if (curve.ratio == own.ratio) return false;
+      const std::vector<ChartPoint>& points = curve.points;
       for (std::size_t i = 0; i + 1 < points.size(); ++i) {
         if (segments_cross(from, to, {x(points[i].psi2), y(points[i].psi1)},
                            {x(points[i + 1].psi2), y(points[i + 1].psi1)})) {
@@ -488,10 +490,10 @@ class ChartPainter {
       return false;
     };
     for (const figure::ChartCurve& curve : chart_.family) {
-      if (crossed(curve.points)) return true;
+      if (crossed(curve)) return true;
     }
     for (const figure::GraspCurve& curve : chart_.grasp_curves) {
-      if (crossed(curve.curve.points)) return true;
+      if (crossed(curve.curve)) return true;
     }
     return false;
   }

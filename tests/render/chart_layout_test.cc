@@ -223,6 +223,20 @@ TEST(ChartLayout, TickLabelsThinOutRatherThanCollide) {
   EXPECT_NEAR(0.5 * (across.back().x0 + across.back().x1), frame.x1, 1);
 }
 
+// True if the legend names the curve of `ratio`: on its own ("r = 0.1, unlabelled") or
+// among the unlabelled ("unlabelled: r = -0.6, 0.1, 0.25").
+bool legend_names_curve(const ChartReport& report, double ratio) {
+  const std::string label = figure::curve_label(ratio);
+  const std::string number = label.substr(std::string("r = ").size());
+  const std::string combined = "unlabelled: r = ";
+  return std::any_of(report.shown.begin(), report.shown.end(), [&](const std::string& entry) {
+    if (entry.rfind(label + ",", 0) == 0) return true;
+    if (entry.rfind(combined, 0) != 0) return false;
+    const std::string list = ", " + entry.substr(combined.size()) + ",";
+    return list.find(", " + number + ",") != std::string::npos;
+  });
+}
+
 // Every curve of the family is labelled on the chart or named in the legend by the curves
 // it lies between (C falls as r grows).
 TEST(ChartLayout, EveryCurveIsLabelledOrNamedInTheLegend) {
@@ -230,16 +244,36 @@ TEST(ChartLayout, EveryCurveIsLabelledOrNamedInTheLegend) {
   options.ratios = {-1.5, -0.25, 0.1, 0.25, 0.5, 3};
   const Drawn drawn = draw(bare_chart(options), {800, 600});
   for (const double ratio : drawn.report.unlabelled_ratios) {
-    const std::string label = figure::curve_label(ratio);
-    const bool named = std::any_of(drawn.report.shown.begin(), drawn.report.shown.end(),
-                                   [&](const std::string& entry) {
-                                     return entry.rfind(label + ",", 0) == 0;
-                                   });
-    EXPECT_TRUE(named) << label;
+    EXPECT_TRUE(legend_names_curve(drawn.report, ratio)) << ratio;
   }
   // The two crowded between r = -0.25 and r = 0.5 are the ones without room.
   for (const double ratio : drawn.report.unlabelled_ratios) {
     EXPECT_TRUE(ratio == 0.1 || ratio == 0.25) << ratio;
+  }
+}
+
+// Twenty named grasps that share one ratio still say it somewhere on every page, and a
+// grasps' curve on top of the family's curve of its ratio does not keep that curve from
+// its label.
+TEST(ChartLayout, EveryGraspsCurveIsLabelledOrNamedInTheLegend) {
+  for (const double ratio : {0.4, 0.0}) {
+    figure::ChartBuilder builder;
+    for (int i = 0; i < 20; ++i) {
+      builder.add_grasp("grasp " + std::to_string(i) + " of wooden block B, the long series",
+                        {kPi + 0.02 * i, -0.3 + 0.03 * i, ratio, -0.5});
+    }
+    const figure::Chart chart = std::move(builder).finish({});
+    for (const PageOptions& page : kPageSizes) {
+      const Drawn drawn = draw(chart, page);
+      for (const double unlabelled : drawn.report.unlabelled_ratios) {
+        EXPECT_TRUE(legend_names_curve(drawn.report, unlabelled))
+            << unlabelled << " at " << page.width << " x " << page.height;
+      }
+    }
+    if (ratio == 0.0) {
+      const std::vector<double> unlabelled = draw(chart, {800, 600}).report.unlabelled_ratios;
+      EXPECT_EQ(std::count(unlabelled.begin(), unlabelled.end(), 0.0), 0);
+    }
   }
 }
 
