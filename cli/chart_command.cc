@@ -68,7 +68,7 @@ int run_chart(const ChartCommandOptions& options) {
 Subcommand add_chart_command(CLI::App& app) {
   const auto options = std::make_shared<ChartCommandOptions>();
   CLI::App& command = *app.add_subcommand(
-      "chart", "Draw the Initial Grasp Liftability Chart: the curves C (15) below which contact "
+      "chart", "Draw the Initial Grasp Liftability Chart: the curves C (eq. 15) below which contact "
                "4 can break");
   command.add_option("--ratio", options->ratio, "Draw the one curve C for this ratio t2/t3")
       ->type_name("R");
