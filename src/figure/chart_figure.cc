@@ -67,6 +67,90 @@ std::string angle_text(double radians, bool degrees) {
 
 }  // namespace
 
+namespace {
+
+// The length of the valid UTF-8 sequence that starts `text`, 0 if it is not one (a stray
+// continuation byte, an overlong form, a surrogate, past U+10FFFF, or cut short).
+std::size_t utf8_sequence_length(std::string_view text) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  const unsigned char lead = byte(0);
+  if (lead < 0x80U) return 1;
+  std::size_t length = 0;
+  char32_t code = 0;
+  if ((lead & 0xE0U) == 0xC0U) {
+    length = 2;
+    code = lead & 0x1FU;
+  } else if ((lead & 0xF0U) == 0xE0U) {
+    length = 3;
+    code = lead & 0x0FU;
+  } else if ((lead & 0xF8U) == 0xF0U) {
+    length = 4;
+    code = lead & 0x07U;
+  } else {
+    return 0;
+  }
+  if (text.size() < length) return 0;
+  for (std::size_t i = 1; i < length; ++i) {
+    if ((byte(i) & 0xC0U) != 0x80U) return 0;
+    code = (code << 6) | (byte(i) & 0x3FU);
+  }
+  static constexpr std::array<char32_t, 5> kSmallest{0, 0, 0x80, 0x800, 0x10000};
+  if (code < kSmallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) {
+    return 0;
+  }
+  return length;
+}
+
+// The code point of a valid sequence of `length` bytes starting `text`.
+char32_t code_point(std::string_view text, std::size_t length) {
+  if (length == 1) return static_cast<unsigned char>(text[0]);
+  char32_t code = static_cast<unsigned char>(text[0]) & (0x7FU >> length);
+  for (std::size_t i = 1; i < length; ++i) {
+    code = (code << 6) | (static_cast<unsigned char>(text[i]) & 0x3FU);
+  }
+  return code;
+}
+
+bool is_white_space_control(char32_t code) {
+  return code == '\t' || code == '\n' || code == '\v' || code == '\f' || code == '\r' ||
+         code == 0x85;  // NEXT LINE
+}
+
+bool is_control(char32_t code) { return code < 0x20 || (code >= 0x7F && code <= 0x9F); }
+
+}  // namespace
+
+std::string printable_text(std::string_view text) {
+  static constexpr char kHexDigits[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  bool in_white_space = false;
+  while (!text.empty()) {
+    const std::size_t length = utf8_sequence_length(text);
+    if (length == 0) {
+      out += "\uFFFD";  // REPLACEMENT CHARACTER
+      in_white_space = false;
+      text.remove_prefix(1);
+      continue;
+    }
+    const char32_t code = code_point(text, length);
+    if (is_white_space_control(code)) {
+      if (!in_white_space) out += ' ';
+      in_white_space = true;
+    } else if (is_control(code)) {
+      out += code < 0x80 ? "\\x" : "\\u00";
+      out += kHexDigits[(code >> 4) & 0xFU];
+      out += kHexDigits[code & 0xFU];
+      in_white_space = false;
+    } else {
+      out.append(text.substr(0, length));
+      in_white_space = false;
+    }
+    text.remove_prefix(length);
+  }
+  return out;
+}
+
 std::string curve_label(double ratio, int significant_digits) {
   return "r = " + number_text(ratio, significant_digits);
 }
@@ -105,7 +189,7 @@ void ChartBuilder::add_grasp(const std::string& name, const GraspConfiguration& 
   const LiftabilityResult result = classify(grasp);
   ++chart_.outcome_counts[outcome_index(result.outcome)];
   const std::string shown_name =
-      name.empty() ? "grasp " + std::to_string(chart_.grasp_count) : name;
+      name.empty() ? "grasp " + std::to_string(chart_.grasp_count) : printable_text(name);
   if (result.outcome == Outcome::slide) {
     if (slides_.size() < kMaxListedSlides) slides_.push_back({shown_name, result.psi1, result.psi2});
     ++chart_.slide_count;
@@ -133,7 +217,7 @@ void ChartBuilder::add_grasp(const std::string& name, const GraspConfiguration& 
 }
 
 Chart ChartBuilder::finish(const ChartOptions& options) && {
-  chart_.title = options.title;
+  chart_.title = printable_text(options.title);
   chart_.degrees = options.degrees;
   for (int quarter = -2; quarter <= 2; ++quarter) {
     const double psi2 = quarter * 0.25 * kPi;

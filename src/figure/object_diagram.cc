@@ -55,7 +55,7 @@ DiagramBuilder::DiagramBuilder(const PlacedObject& object,
                                const ObjectDiagramOptions& options)
     : object_(object), warnings_(warnings), options_(options),
       size_(bounding_size(object.polygon)) {
-  diagram_.title = options.title.value_or(object.name);
+  diagram_.title = printable_text(options.title.value_or(object.name));
   diagram_.polygon = object.polygon;
   diagram_.support_height = object.support_height;
   diagram_.contacts = {SupportContact{object.contact_3, 3, ContactFate::stays},
@@ -71,7 +71,7 @@ DiagramBuilder::DiagramBuilder(const PlacedObject& object,
       return std::visit([&](const auto& warning) { return warning.finger == i; }, w);
     });
     diagram_.fingers.push_back(drawn);
-    finger_names_.push_back(finger_label(i, finger.name));
+    finger_names_.push_back(printable_text(finger_label(i, finger.name)));
   }
 }
 
@@ -134,11 +134,12 @@ void DiagramBuilder::add_sliding(const FingersDoNotOppose& reason) {
 void DiagramBuilder::name_role(std::size_t finger, int number) {
   const std::string role = "finger " + std::to_string(number);
   const std::string& name = object_.fingers[finger].name;
-  finger_names_[finger] = name.empty() || name == role ? role : role + " (" + name + ")";
+  finger_names_[finger] =
+      name.empty() || name == role ? role : printable_text(role + " (" + name + ")");
 }
 
 void DiagramBuilder::name_plainly(std::size_t finger) {
-  finger_names_[finger] = finger_label(finger, object_.fingers[finger].name);
+  finger_names_[finger] = printable_text(finger_label(finger, object_.fingers[finger].name));
 }
 
 void DiagramBuilder::set_fates(bool breaks_3, bool breaks_4) {

@@ -150,7 +150,8 @@ ObjectDiagram DiagramBuilder::finish() && {
   labels.push_back({"mg", {weight.tail.x, 0.5 * (weight.tail.y + weight.tip.y)}, 0.0,
                     LabelKind::force, "", weight});
 
-  for (std::string& note : motion_notes_) diagram_.notes.push_back(std::move(note));
+  // A note may quote a name of the user's (a reason the fingers do not oppose names them).
+  for (std::string& note : motion_notes_) diagram_.notes.push_back(printable_text(note));
   for (std::string& note : layout_notes_) diagram_.notes.push_back(std::move(note));
   for (const ContactWarning& warning : warnings_) {
     diagram_.notes.push_back(as_sentence(named_as_drawn(warning)));

@@ -177,5 +177,39 @@ TEST(ChartBuilder, CurveLabelsRoundTheRatioOnRequest) {
   EXPECT_EQ(chart.grasp_curves[0].curve.ratio, -0.7499999999999999);
 }
 
+// Control characters have no glyph: a name shows line breaks and tabs as one space, any
+// other control character as an escape, and a byte that is not UTF-8 as U+FFFD, while
+// every printable character, ASCII or not, stays as it is.
+TEST(PrintableText, EveryCharacterVisible) {
+  EXPECT_EQ(printable_text("grasp \u03c8\u2081 \"B\" 3 cm"), "grasp \u03c8\u2081 \"B\" 3 cm");
+  EXPECT_EQ(printable_text("two\nlines"), "two lines");
+  EXPECT_EQ(printable_text("a\r\n\tb"), "a b");
+  EXPECT_EQ(printable_text("bell\a and escape\x1b"), "bell\\x07 and escape\\x1b");
+  EXPECT_EQ(printable_text("delete\x7f"), "delete\\x7f");
+  EXPECT_EQ(printable_text("c1 \u009b control, next line\u0085end"),
+            "c1 \\u009b control, next line end");
+  EXPECT_EQ(printable_text("cut \xce short"), "cut \uFFFD short");
+  EXPECT_EQ(printable_text("overlong \xc0\xaf"), "overlong \uFFFD\uFFFD");
+  EXPECT_EQ(printable_text("surrogate \xed\xa0\x80"), "surrogate \uFFFD\uFFFD\uFFFD");
+  EXPECT_EQ(printable_text(""), "");
+}
+
+// The chart holds names and its title as printable_text gives them, never a raw line break.
+TEST(ChartBuilder, NamesAndTitleArePrintable) {
+  ChartBuilder builder;
+  builder.add_grasp("first\nsecond", {kPi, 0.0, 0.0, std::nullopt});
+  builder.add_grasp("tab\there", {kPi / 3, 0.0, 0.5, std::nullopt});  // outside: a slide
+  ChartOptions options;
+  options.title = "Title\non two lines";
+  const Chart chart = std::move(builder).finish(options);
+  ASSERT_EQ(chart.markers.size(), 1U);
+  EXPECT_EQ(chart.markers[0].name, "first second");
+  ASSERT_EQ(chart.slides.size(), 1U);
+  EXPECT_EQ(chart.slides[0].name, "tab here");
+  EXPECT_EQ(chart.title, "Title on two lines");
+  ASSERT_EQ(chart.grasp_curves.size(), 1U);
+  EXPECT_EQ(chart.grasp_curves[0].curve.labels.front(), "C of first second, r = 0");
+}
+
 }  // namespace
 }  // namespace iglic::figure

@@ -593,5 +593,16 @@ TEST(ObjectDiagram, ForceSizesLookAwayFromTheOtherFingers) {
   }
 }
 
+// The object's and the fingers' names are shown as printable_text gives them, as on the
+// chart: a line break in a name is a space, not a missing glyph.
+TEST(ObjectDiagram, NamesArePrintable) {
+  ObjectDescription block = test::rectangle();
+  block.name = "block\nof wood";
+  block.fingers[0].name = "right\thand";
+  const ObjectDiagram diagram = diagram_of(block);
+  EXPECT_EQ(diagram.title, "block of wood");
+  EXPECT_NE(label(diagram, "finger 1 (right hand)"), nullptr);
+}
+
 }  // namespace
 }  // namespace iglic::figure

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "iglic/core/chart_geometry.h"
@@ -148,6 +149,14 @@ class ChartBuilder {
   std::vector<std::optional<Outcome>> ratio_outcomes_;
   std::vector<std::string> ratio_names_;  ///< The one grasp with that ratio, else empty.
 };
+
+/// `text` as a figure shows it, every character visible: a run of line breaks, tabs and
+/// other white-space control characters becomes one space, any other control character
+/// (C0, DEL, C1) is written as an escape such as "\x07" or "\u009b", and a byte that is not
+/// part of valid UTF-8 becomes U+FFFD. A font has no glyph for any of these, so drawn as
+/// they are they would show as missing-glyph boxes, or not at all. Names, titles and
+/// anything else typed by a user pass through here before a figure holds them.
+std::string printable_text(std::string_view text);
 
 /// The label of a curve: "r = −0.6", "r = 0"; with `significant_digits` > 0 the ratio
 /// rounded to that many.
