@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "iglic/core/angles.h"
@@ -48,6 +49,102 @@ bool LabelPlacement::place_first_free(std::span<const Label> candidates,
 void LabelPlacement::place_regardless(Label label) {
   occupied_.push_back(label.box);
   labels_.push_back(std::move(label));
+}
+
+// ---- segments ---------------------------------------------------------------------------
+
+bool crosses(const PageSegment& segment, const Box& box) {
+  // Liang and Barsky: clip the segment's parameter range to each slab of the box.
+  const double dx = segment.to.x - segment.from.x;
+  const double dy = segment.to.y - segment.from.y;
+  double enter = 0.0;
+  double leave = 1.0;
+  const auto clip = [&](double direction, double start, double low, double high) {
+    if (direction == 0.0) return start >= low && start <= high;
+    double t0 = (low - start) / direction;
+    double t1 = (high - start) / direction;
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+    return enter <= leave;
+  };
+  return clip(dx, segment.from.x, box.x0, box.x1) && clip(dy, segment.from.y, box.y0, box.y1);
+}
+
+namespace {
+double distance_to_segment(PagePoint point, const PageSegment& segment) {
+  const double dx = segment.to.x - segment.from.x;
+  const double dy = segment.to.y - segment.from.y;
+  const double length2 = dx * dx + dy * dy;
+  const double t =
+      length2 == 0.0
+          ? 0.0
+          : std::clamp(((point.x - segment.from.x) * dx + (point.y - segment.from.y) * dy) / length2,
+                       0.0, 1.0);
+  return std::hypot(segment.from.x + t * dx - point.x, segment.from.y + t * dy - point.y);
+}
+}  // namespace
+
+SegmentIndex::SegmentIndex(const Box& bounds, double cell)
+    : bounds_(bounds),
+      cell_(cell),
+      columns_(static_cast<std::size_t>(std::max(1.0, std::ceil((bounds.x1 - bounds.x0) / cell)))),
+      rows_(static_cast<std::size_t>(std::max(1.0, std::ceil((bounds.y1 - bounds.y0) / cell)))),
+      cells_(columns_ * rows_) {}
+
+SegmentIndex::CellRange SegmentIndex::cells_of(const Box& box) const {
+  const auto cell = [&](double at, double origin, std::size_t count) {
+    const double index = std::floor((at - origin) / cell_);
+    return static_cast<std::size_t>(std::clamp(index, 0.0, static_cast<double>(count - 1)));
+  };
+  return {cell(box.x0, bounds_.x0, columns_), cell(box.y0, bounds_.y0, rows_),
+          cell(box.x1, bounds_.x0, columns_), cell(box.y1, bounds_.y0, rows_)};
+}
+
+void SegmentIndex::add(const PageSegment& segment, std::size_t owner) {
+  const std::size_t index = pieces_.size();
+  pieces_.push_back({segment, owner});
+  const Box reach{std::min(segment.from.x, segment.to.x), std::min(segment.from.y, segment.to.y),
+                  std::max(segment.from.x, segment.to.x), std::max(segment.from.y, segment.to.y)};
+  const CellRange range = cells_of(reach);
+  for (std::size_t row = range.row0; row <= range.row1; ++row) {
+    for (std::size_t column = range.column0; column <= range.column1; ++column) {
+      cells_[row * columns_ + column].push_back(index);
+    }
+  }
+}
+
+void SegmentIndex::add_polyline(std::span<const PagePoint> points, std::size_t owner) {
+  for (std::size_t i = 1; i < points.size(); ++i) add({points[i - 1], points[i]}, owner);
+}
+
+bool SegmentIndex::crosses_any(const Box& box, std::size_t except) const {
+  const CellRange range = cells_of(box);
+  for (std::size_t row = range.row0; row <= range.row1; ++row) {
+    for (std::size_t column = range.column0; column <= range.column1; ++column) {
+      for (const std::size_t index : cells_[row * columns_ + column]) {
+        const Piece& piece = pieces_[index];
+        if (piece.owner != except && crosses(piece.segment, box)) return true;
+      }
+    }
+  }
+  return false;
+}
+
+double SegmentIndex::distance_to(PagePoint point, std::size_t owner) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Piece& piece : pieces_) {
+    if (piece.owner == owner) nearest = std::min(nearest, distance_to_segment(point, piece.segment));
+  }
+  return nearest;
+}
+
+double SegmentIndex::distance_to_others(PagePoint point, std::size_t owner) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Piece& piece : pieces_) {
+    if (piece.owner != owner) nearest = std::min(nearest, distance_to_segment(point, piece.segment));
+  }
+  return nearest;
 }
 
 // ---- canvas -----------------------------------------------------------------------------
@@ -410,21 +507,21 @@ std::vector<Label> Canvas::labels_around(const std::string& text, double x, doub
   return labels;
 }
 
-void Canvas::paint_backdrops(std::span<const Label> labels) {
-  for (const Label& label : labels) {
-    set_colour(kWhite, kBackdropAlpha);
-    add_rectangle(label.box);
-    cairo_fill(cairo_);
-  }
-}
-
-void Canvas::show_labels(std::span<const Label> labels) {
+void Canvas::show_labels(std::span<const Label> labels, double halo_width, double halo_alpha) {
+  cairo_save(cairo_);
+  cairo_set_line_join(cairo_, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_width(cairo_, halo_width);
   for (const Label& label : labels) {
     use_font(label.size, label.bold);
-    set_colour(label.colour);
+    cairo_new_path(cairo_);
     cairo_move_to(cairo_, label.baseline.x, label.baseline.y);
-    cairo_show_text(cairo_, label.text.c_str());
+    cairo_text_path(cairo_, label.text.c_str());
+    set_colour(kWhite, halo_alpha);
+    cairo_stroke_preserve(cairo_);
+    set_colour(label.colour);
+    cairo_fill(cairo_);
   }
+  cairo_restore(cairo_);
 }
 
 // ---- legend panel -----------------------------------------------------------------------
@@ -485,6 +582,52 @@ void LegendPanel::entry(const std::string& name, const std::string& description,
     canvas_.use_font(kLegendDescriptionFont);
     labels_.push_back(canvas_.show_text(canvas_.fitted(description, text_room), text_left,
                                         line_, 0.0, kQuietText));
+  }
+  line_ += 5;
+}
+
+void LegendPanel::note(const std::string& text) {
+  canvas_.use_font(kLegendDescriptionFont);
+  const std::vector<std::string> lines = canvas_.wrapped(text, width_);
+  const double height = 12.0 * static_cast<double>(lines.size()) + 3;
+  if (!room_for(height) && !(next_column() && room_for(height))) {
+    truncated_ = true;
+    left_out_.push_back(text);
+    return;
+  }
+  shown_.push_back(text);
+  for (const std::string& line : lines) {
+    line_ += 12;
+    labels_.push_back(canvas_.show_text(line, left_, line_, 0.0, kQuietText));
+  }
+  line_ += 3;
+}
+
+void LegendPanel::keyed_entry(const std::string& key, const std::string& text) {
+  const double text_room = width_ - 24;
+  canvas_.use_font(kLegendFont);
+  std::vector<std::string> lines = canvas_.wrapped(text, text_room);
+  if (lines.size() > kKeyedEntryLines) {
+    // The last line kept runs on into the first left off, cut short where it fits.
+    std::string last = lines[kKeyedEntryLines - 1];
+    for (std::size_t i = kKeyedEntryLines; i < lines.size(); ++i) last += " " + lines[i];
+    lines.resize(kKeyedEntryLines);
+    lines.back() = canvas_.fitted(last, text_room);
+  }
+  const double height = 13.0 * static_cast<double>(lines.size()) + 4;
+  if (!room_for(height) && !(next_column() && room_for(height))) {
+    truncated_ = true;
+    left_out_.push_back(text);
+    return;
+  }
+  shown_.push_back(text);
+  line_ += 12;
+  canvas_.use_font(kLegendFont, true);
+  labels_.push_back(canvas_.show_text(key, left_ + 10, line_, 0.5, kText));
+  canvas_.use_font(kLegendFont);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i > 0) line_ += 13;
+    labels_.push_back(canvas_.show_text(lines[i], left_ + 24, line_, 0.0, kText));
   }
   line_ += 5;
 }

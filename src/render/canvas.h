@@ -73,6 +73,53 @@ class LabelPlacement {
   std::vector<Label> labels_;
 };
 
+/// A straight line on the page, from `from` to `to`.
+struct PageSegment {
+  PagePoint from{};
+  PagePoint to{};
+};
+
+/// True if the segment passes through `box` (touching its edge counts).
+bool crosses(const PageSegment& segment, const Box& box);
+
+/// Polylines on the page (curves, leader lines) bucketed on a grid, so that whether a box
+/// crosses any of them is answered from the few pieces near it.
+class SegmentIndex {
+ public:
+  /// An empty index over `bounds`, in square cells of `cell` page units.
+  SegmentIndex(const Box& bounds, double cell);
+  /// Adds the pieces of the polyline through `points`, all belonging to `owner`.
+  void add_polyline(std::span<const PagePoint> points, std::size_t owner);
+  /// Adds one segment belonging to `owner`.
+  void add(const PageSegment& segment, std::size_t owner);
+  /// True if a segment of an owner other than `except` crosses `box`.
+  bool crosses_any(const Box& box, std::size_t except = kNoOwner) const;
+  /// The distance from `point` to the nearest segment of `owner`, or to the nearest of any
+  /// other owner: for telling which line a label sits beside. Infinite when there is none.
+  double distance_to(PagePoint point, std::size_t owner) const;
+  double distance_to_others(PagePoint point, std::size_t owner) const;
+
+  static constexpr std::size_t kNoOwner = static_cast<std::size_t>(-1);
+
+ private:
+  struct Piece {
+    PageSegment segment{};
+    std::size_t owner{};
+  };
+  // The range of cells a box covers, clamped to the grid.
+  struct CellRange {
+    std::size_t column0{}, row0{}, column1{}, row1{};
+  };
+  CellRange cells_of(const Box& box) const;
+
+  Box bounds_;
+  double cell_;
+  std::size_t columns_;
+  std::size_t rows_;
+  std::vector<Piece> pieces_;
+  std::vector<std::vector<std::size_t>> cells_;  // indices into pieces_
+};
+
 /// A thin layer over a cairo_t, which it does not own.
 class Canvas {
  public:
@@ -157,10 +204,13 @@ class Canvas {
   /// the same farther out, kLabelRings rings in all.
   std::vector<Label> labels_around(const std::string& text, double x, double y,
                                    double direction, double gap, const Rgb& colour);
-  /// The white backdrops of `labels`, which keep them legible over lines.
-  void paint_backdrops(std::span<const Label> labels);
-  /// The text of `labels`, each in its own font and colour.
-  void show_labels(std::span<const Label> labels);
+  /// The text of `labels`, each in its own font and colour over a thin translucent white
+  /// halo that follows the glyphs' outlines: it keeps a label legible where a line
+  /// crosses it, yet only lightens, never erases, what lies under the text, and leaves the
+  /// rest of the label's box (a region's shading, a curve beside it) as it was. Over a
+  /// crowd of dots a painter may ask for a halo wider and more opaque.
+  void show_labels(std::span<const Label> labels, double halo_width = kLabelHaloWidth,
+                   double halo_alpha = kLabelHaloAlpha);
 
  private:
   // Strokes the shaft that `trace_shaft` traces and fills the head from `base` to `tip`, each
@@ -192,6 +242,14 @@ class LegendPanel {
   /// An entry: `symbol` at the left, then `name` and, below it, a quieter `description`
   /// unless that is empty. Left out, for the closing note, if it has no room.
   void entry(const std::string& name, const std::string& description, const Symbol& symbol = {});
+  /// A quiet note across the column, wrapped onto as many lines as it needs; left out, for
+  /// the closing note, if it has no room.
+  void note(const std::string& text);
+  /// An entry keyed by a short `key` (a number on the figure) in the symbol's column, its
+  /// `text` wrapped onto at most kKeyedEntryLines lines, the last cut short if need be.
+  void keyed_entry(const std::string& key, const std::string& text);
+  static constexpr std::size_t kKeyedEntryLines = 3;
+
   /// Ends the panel: says "(more than fits here)" if an entry was left out and the note has
   /// room, and adds the whole panel's box to the labels, since its symbols are drawn too.
   void finish();

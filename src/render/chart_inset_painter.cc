@@ -110,7 +110,6 @@ class ChartInset {
       }
       placement.place_first_free(places);
     }
-    canvas_.paint_backdrops(placement.labels());
     for (const figure::ChartMarker& marker : chart_.markers) {
       const PagePoint at = on_page(marker.at);
       canvas_.draw_marker(outcome_shape(marker.outcome), at.x, at.y, kPanelMarkerSize,

@@ -3,6 +3,9 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -14,6 +17,33 @@
 
 namespace iglic::render {
 namespace {
+
+// Markers closer than this share of their size to one another would hide each other: they
+// are spread out on a ring, as many as kMostOnARing; a larger group shows one marker of each
+// outcome and its count.
+constexpr double kCoincidentShare = 1.0;
+constexpr std::size_t kMostOnARing = 8;
+// The ring of a group of markers and the dot at the point they share.
+constexpr double kCoincidentRingWidth = 0.7;
+constexpr double kCoincidentDotRadius = 1.3;
+// A name placed away from its marker is joined to it by a leader line at most this long,
+// so that it still reads as that marker's.
+constexpr double kLongestLeader = 48;
+constexpr double kLeaderLineWidth = 0.8;
+// A name is cut short to no fewer characters than this, and only where what is kept still
+// tells it apart from every other name; beyond that it becomes a number.
+constexpr std::size_t kShortestName = 8;
+// A curve's label sits this far beside the curve, off it, so that no label cuts a gap in
+// its own curve.
+constexpr double kCurveLabelGap = 2.0;
+// The cells in which curves are indexed for keeping labels off them.
+constexpr double kCurveIndexCell = 24;
+constexpr double kQuarterPi = 0.25 * kPi;
+// The curves traced again over a crowd of dots: well under a dot's width (2.3).
+constexpr double kCrowdCurveTraceWidth = 0.7;
+// The halo of a label over a crowd of dots.
+constexpr double kCrowdLabelHaloWidth = 4.0;
+constexpr double kCrowdLabelHaloAlpha = 0.9;
 
 class ChartPainter {
  public:
@@ -112,7 +142,54 @@ class ChartPainter {
       cairo_fill(cairo_);
     }
     draw_grid();
-    if (crowded()) draw_markers();
+    draw_curves();
+
+    // Markers always lie over the curves, so that no curve or halo hides one; markers that
+    // coincide are spread out on a small ring first, so that each shows.
+    const std::vector<MarkerGroup> groups = grouped_markers();
+    const std::vector<DrawnMarker> drawn = spread_out(groups);
+    const SegmentIndex curves = curve_index();
+    // Names first, since they matter most; then the counts of markers that coincide, then
+    // the curves' labels where they fit.
+    std::vector<Box> boxes;
+    boxes.reserve(drawn.size());
+    for (const DrawnMarker& marker : drawn) boxes.push_back(marker_box(marker.at));
+    LabelPlacement placement(grown(layout_.frame, -2.0), boxes);
+    std::vector<PageSegment> leaders;
+    place_marker_labels(placement, drawn, boxes, curves, leaders);
+    place_count_labels(placement, groups, curves);
+    place_curve_labels(placement, curves);
+
+    draw_rings(groups);
+    if (chart_.density == figure::MarkerDensity::crowd) {
+      draw_dots();
+      draw_curve_traces();
+    } else {
+      draw_markers(drawn);
+    }
+    draw_leaders(leaders);
+    if (chart_.density == figure::MarkerDensity::crowd) {
+      // A crowd is a density rather than markers to read one by one: the labels take the
+      // wider halo that they need to read on it.
+      canvas_.show_labels(placement.labels(), kCrowdLabelHaloWidth, kCrowdLabelHaloAlpha);
+    } else {
+      canvas_.show_labels(placement.labels());
+    }
+    cairo_restore(cairo_);
+
+    layout_.markers = std::move(boxes);
+    for (const Label& label : placement.labels()) layout_.plot_labels.push_back({label.text, label.box});
+
+    canvas_.set_colour(kBlack);
+    cairo_set_line_width(cairo_, kFrameLineWidth);
+    canvas_.add_rectangle(layout_.frame);
+    cairo_stroke(cairo_);
+  }
+
+  // The family, then the grasps' own curves dashed. Over a crowd of markers a curve gets a
+  // white halo: the markers are drawn after it, so the halo lightens only the background
+  // and the grid where the crowd is thin, and erases no marker.
+  void draw_curves() {
     cairo_set_line_join(cairo_, CAIRO_LINE_JOIN_ROUND);
     for (const figure::ChartCurve& curve : chart_.family) {
       canvas_.trace_polyline(on_page(curve.points));
@@ -143,20 +220,6 @@ class ChartPainter {
       cairo_stroke(cairo_);
     }
     canvas_.set_dashes({});
-
-    // Names first, since they matter most; then the curves' labels where they fit.
-    LabelPlacement placement(grown(layout_.frame, -2.0), marker_boxes());
-    place_marker_labels(placement);
-    place_curve_labels(placement);
-    canvas_.paint_backdrops(placement.labels());
-    if (!crowded()) draw_markers();
-    canvas_.show_labels(placement.labels());
-    cairo_restore(cairo_);
-
-    canvas_.set_colour(kBlack);
-    cairo_set_line_width(cairo_, kFrameLineWidth);
-    canvas_.add_rectangle(layout_.frame);
-    cairo_stroke(cairo_);
   }
 
   void draw_grid() {
@@ -173,18 +236,160 @@ class ChartPainter {
     cairo_stroke(cairo_);
   }
 
-  void draw_markers() {
+  // ---- markers ----------------------------------------------------------------------
+  // A marker where it is drawn: at its grasp's point, or spread out on its group's ring.
+  struct DrawnMarker {
+    PagePoint at{};
+    Outcome outcome{Outcome::jam};
+    std::size_t marker{};  // index into chart_.markers
+  };
+  // Markers whose points (nearly) coincide, so that drawn as they are one would hide the
+  // others: their centre, the ring they are spread out on (0 for a marker on its own), and
+  // which of them it shows.
+  struct MarkerGroup {
+    PagePoint centre{};
+    double ring{};
+    std::vector<std::size_t> members{};  // indices into chart_.markers, in input order
+    std::vector<std::size_t> shown{};    // those drawn on the ring
+  };
+
+  Box marker_box(PagePoint at) const {
+    const double s = 1.3 * marker_size();
+    return {at.x - s, at.y - s, at.x + s, at.y + s};
+  }
+
+  // Groups of markers closer than a marker's size to the first of them, found on a grid of
+  // cells that size. A crowd of dots is a density, not markers to count: it is not grouped.
+  std::vector<MarkerGroup> grouped_markers() const {
+    std::vector<MarkerGroup> groups;
+    if (chart_.density == figure::MarkerDensity::crowd) return groups;
+    const std::size_t count = chart_.markers.size();
+    const double near = kCoincidentShare * marker_size();
+    std::vector<PagePoint> points(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      points[i] = {x(chart_.markers[i].at.psi2), y(chart_.markers[i].at.psi1)};
+    }
+    const auto cell_of = [&](PagePoint p) {
+      return std::pair<long, long>{std::lround(std::floor((p.x - layout_.frame.x0) / near)),
+                                   std::lround(std::floor((p.y - layout_.frame.y0) / near))};
+    };
+    std::map<std::pair<long, long>, std::vector<std::size_t>> cells;
+    for (std::size_t i = 0; i < count; ++i) cells[cell_of(points[i])].push_back(i);
+    // In input order, each marker not yet in a group starts one, which takes in the others
+    // near it; never the markers near those, or a line of markers each close to the next
+    // would become one group.
+    std::vector<bool> grouped(count, false);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (grouped[i]) continue;
+      MarkerGroup group;
+      const auto [column, row] = cell_of(points[i]);
+      for (long dy = -1; dy <= 1; ++dy) {
+        for (long dx = -1; dx <= 1; ++dx) {
+          const auto cell = cells.find({column + dx, row + dy});
+          if (cell == cells.end()) continue;
+          for (const std::size_t j : cell->second) {
+            if (grouped[j] || std::hypot(points[i].x - points[j].x, points[i].y - points[j].y) >= near) {
+              continue;
+            }
+            grouped[j] = true;
+            group.members.push_back(j);
+          }
+        }
+      }
+      std::sort(group.members.begin(), group.members.end());
+      groups.push_back(std::move(group));
+    }
+    const double s = marker_size();
+    for (MarkerGroup& group : groups) {
+      for (const std::size_t i : group.members) {
+        group.centre.x += points[i].x / static_cast<double>(group.members.size());
+        group.centre.y += points[i].y / static_cast<double>(group.members.size());
+      }
+      if (group.members.size() == 1) {
+        group.centre = points[group.members.front()];
+        group.shown = group.members;
+        continue;
+      }
+      if (group.members.size() <= kMostOnARing) {
+        group.shown = group.members;
+      } else {
+        // Too many to spread out: one of each outcome, and the count says how many.
+        for (const Outcome outcome : kLegendOrder) {
+          const auto first = std::find_if(group.members.begin(), group.members.end(),
+                                          [&](std::size_t i) { return chart_.markers[i].outcome == outcome; });
+          if (first != group.members.end()) group.shown.push_back(*first);
+        }
+      }
+      // Round the ring, markers a little more than their width apart.
+      const double around = 2.5 * s * static_cast<double>(group.shown.size());
+      group.ring = std::max(1.5 * s, around / kTwoPi);
+    }
+    return groups;
+  }
+
+  // The markers as drawn: a group's on its ring, the first at the top, clockwise.
+  std::vector<DrawnMarker> spread_out(const std::vector<MarkerGroup>& groups) const {
+    std::vector<DrawnMarker> drawn;
+    for (const MarkerGroup& group : groups) {
+      const std::size_t count = group.shown.size();
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t i = group.shown[k];
+        PagePoint at = group.centre;
+        if (group.ring > 0) {
+          const double angle = kTwoPi * static_cast<double>(k) / static_cast<double>(count);
+          at = {group.centre.x + group.ring * std::sin(angle),
+                group.centre.y - group.ring * std::cos(angle)};
+        }
+        drawn.push_back({at, chart_.markers[i].outcome, i});
+      }
+    }
+    // In input order, so that a later grasp lies on top as before.
+    std::sort(drawn.begin(), drawn.end(),
+              [](const DrawnMarker& a, const DrawnMarker& b) { return a.marker < b.marker; });
+    return drawn;
+  }
+
+  // A group's ring, thin and quiet, with a dot at the point its markers share.
+  void draw_rings(const std::vector<MarkerGroup>& groups) {
+    cairo_set_line_width(cairo_, kCoincidentRingWidth);
+    for (const MarkerGroup& group : groups) {
+      if (group.ring == 0) continue;
+      canvas_.set_colour(kQuietText);
+      cairo_new_path(cairo_);
+      cairo_arc(cairo_, group.centre.x, group.centre.y, group.ring, 0.0, kTwoPi);
+      cairo_stroke(cairo_);
+      cairo_arc(cairo_, group.centre.x, group.centre.y, kCoincidentDotRadius, 0.0, kTwoPi);
+      cairo_fill(cairo_);
+    }
+  }
+
+  void draw_markers(const std::vector<DrawnMarker>& drawn) {
     const double s = marker_size();
     const double outline = outline_width(chart_.density);
     if (chart_.density == figure::MarkerDensity::few) {
       // Each on its own, in input order, so that a later grasp lies on top.
-      for (const figure::ChartMarker& marker : chart_.markers) {
-        canvas_.draw_marker(outcome_shape(marker.outcome), x(marker.at.psi2), y(marker.at.psi1),
-                            s, outcome_colour(marker.outcome), outline);
+      for (const DrawnMarker& marker : drawn) {
+        canvas_.draw_marker(outcome_shape(marker.outcome), marker.at.x, marker.at.y, s,
+                            outcome_colour(marker.outcome), outline);
       }
       return;
     }
     // Many: one path per outcome, in the legend's order, which is much faster to draw.
+    for (const Outcome outcome : kLegendOrder) {
+      cairo_new_path(cairo_);
+      bool any = false;
+      for (const DrawnMarker& marker : drawn) {
+        if (marker.outcome != outcome) continue;
+        canvas_.trace_marker(outcome_shape(outcome), marker.at.x, marker.at.y, s);
+        any = true;
+      }
+      if (any) canvas_.paint_marker_path(outcome_shape(outcome), outcome_colour(outcome), s, outline);
+    }
+  }
+
+  // A crowd: dots straight from the chart, one path per outcome, with nothing in between.
+  void draw_dots() {
+    const double s = marker_size();
     for (const Outcome outcome : kLegendOrder) {
       cairo_new_path(cairo_);
       bool any = false;
@@ -193,82 +398,282 @@ class ChartPainter {
         canvas_.trace_marker(outcome_shape(outcome), x(marker.at.psi2), y(marker.at.psi1), s);
         any = true;
       }
-      if (any) {
-        canvas_.paint_marker_path(outcome_shape(outcome), outcome_colour(outcome), s, outline);
-      }
+      if (any) canvas_.paint_marker_path(outcome_shape(outcome), outcome_colour(outcome), s, 0.0);
     }
-  }
-  std::vector<Box> marker_boxes() const {
-    std::vector<Box> boxes;
-    if (chart_.density != figure::MarkerDensity::few) return boxes;  // too many to keep clear of
-    const double s = 1.3 * marker_size();
-    for (const figure::ChartMarker& marker : chart_.markers) {
-      const double cx = x(marker.at.psi2);
-      const double cy = y(marker.at.psi1);
-      boxes.push_back({cx - s, cy - s, cx + s, cy + s});
-    }
-    return boxes;
   }
 
-  void place_marker_labels(LabelPlacement& placement) {
+  // Over a crowd of dots, which would hide the curves beneath them, each curve again as a
+  // thin line without a halo: narrower than a dot, so that a dot on a curve still shows on
+  // both sides of it, and the family still reads through the crowd.
+  void draw_curve_traces() {
+    cairo_set_line_width(cairo_, kCrowdCurveTraceWidth);
+    for (const figure::ChartCurve& curve : chart_.family) {
+      canvas_.trace_polyline(on_page(curve.points));
+      canvas_.set_colour(family_colour(curve.ratio));
+      cairo_stroke(cairo_);
+    }
+  }
+
+  // ---- labels -----------------------------------------------------------------------
+  // Every curve on the page, for keeping labels off them: the family's curve i is owner i,
+  // the grasps' curve j owner family.size() + j.
+  SegmentIndex curve_index() const {
+    SegmentIndex index(layout_.frame, kCurveIndexCell);
+    for (std::size_t i = 0; i < chart_.family.size(); ++i) {
+      index.add_polyline(on_page(chart_.family[i].points), i);
+    }
+    for (std::size_t j = 0; j < chart_.grasp_curves.size(); ++j) {
+      index.add_polyline(on_page(chart_.grasp_curves[j].curve.points), chart_.family.size() + j);
+    }
+    return index;
+  }
+
+  // How a name was shown, from the most readable way to the least: whole beside its
+  // marker, whole a little away with a leader line, cut short with an ellipsis, or as a
+  // number that the legend lists with the whole name.
+  enum class NameShown { beside, led, shortened, numbered };
+
+  // Places a name, or its shortened form or number, for each marker that has one, trying
+  // each way of showing names for every marker before the next way, so that no marker's
+  // second best takes another's best.
+  void place_marker_labels(LabelPlacement& placement, const std::vector<DrawnMarker>& drawn,
+                           const std::vector<Box>& boxes, const SegmentIndex& curves,
+                           std::vector<PageSegment>& leaders) {
     if (!chart_.labelled_markers) return;
     canvas_.use_font(kLabelFont);
     const double gap = marker_size() + 4.0;
-    for (const figure::ChartMarker& marker : chart_.markers) {
-      const std::vector<Label> places =
-          canvas_.labels_beside(marker.name, x(marker.at.psi2), y(marker.at.psi1), gap, kText);
-      if (placement.place_first_free(places)) continue;
-      // Nowhere is free: take the first place inside the frame, overlapping if it must.
-      const auto inside = std::find_if(places.begin(), places.end(), [&](const Label& label) {
-        return contains(layout_.frame, label.box);
-      });
-      if (inside != places.end()) placement.place_regardless(*inside);
+    std::vector<bool> done(drawn.size(), false);
+    for (std::size_t i = 0; i < drawn.size(); ++i) done[i] = chart_.markers[drawn[i].marker].name.empty();
+    // True if a label at `box`, joined to marker `i` by `leader` if any, hides nothing,
+    // reads as that marker's and crosses no leader.
+    const auto clear = [&](std::size_t i, const Box& box, const std::optional<PageSegment>& leader,
+                           bool over_curves) {
+      if (!over_curves && curves.crosses_any(grown(box, -1.0))) return false;
+      for (const PageSegment& other : leaders) {
+        if (crosses(other, box)) return false;
+      }
+      if (!leader) return nearest_marker_is(i, box, drawn);
+      for (std::size_t j = 0; j < boxes.size(); ++j) {
+        if (j != i && crosses(*leader, boxes[j])) return false;
+      }
+      for (const Label& placed : placement.labels()) {
+        if (crosses(*leader, placed.box)) return false;
+      }
+      return true;
+    };
+    // Tries `text` beside marker i, then (if `led`) a little away with a leader line.
+    const auto try_text = [&](std::size_t i, const std::string& text, bool led, bool bold,
+                              bool over_curves) {
+      canvas_.use_font(kLabelFont, bold);
+      const PagePoint at = drawn[i].at;
+      std::vector<Label> near = canvas_.labels_beside(text, at.x, at.y, gap, kText);
+      near.resize(std::min<std::size_t>(near.size(), 4));
+      if (placement.place_first_free(near, [&](const Label& label) {
+            return clear(i, label.box, std::nullopt, over_curves);
+          })) {
+        return true;
+      }
+      if (!led) return false;
+      const std::vector<Label> around = canvas_.labels_around(text, at.x, at.y, 0.0, gap, kText);
+      for (std::size_t k = kLabelsPerRing; k < around.size(); ++k) {
+        const Label& label = around[k];
+        if (!placement.is_free(label.box)) continue;
+        const std::optional<PageSegment> leader = leader_to(at, label.box);
+        if (!leader || !clear(i, label.box, leader, over_curves)) continue;
+        placement.place_regardless(label);
+        leaders.push_back(*leader);
+        return true;
+      }
+      return false;
+    };
+    // Whole names beside, then with a leader; off the curves if they can be, else across
+    // one, which the text's halo keeps in view (a whole name reads better than a cut one).
+    for (const bool over_curves : {false, true}) {
+      for (const bool led : {false, true}) {
+        for (std::size_t i = 0; i < drawn.size(); ++i) {
+          if (done[i]) continue;
+          done[i] = try_text(i, chart_.markers[drawn[i].marker].name, led, false, over_curves);
+          if (done[i]) (led ? names_led_ : names_beside_) += 1;
+        }
+      }
+    }
+    // Shortened, longest first, but never so short that it reads as another's name.
+    for (const bool over_curves : {false, true}) {
+      for (std::size_t i = 0; i < drawn.size(); ++i) {
+        if (done[i]) continue;
+        canvas_.use_font(kLabelFont);
+        for (const std::string& text : shortened_names(drawn[i].marker)) {
+          if ((done[i] = try_text(i, text, true, false, over_curves))) {
+            ++names_shortened_;
+            break;
+          }
+        }
+      }
+    }
+    // Numbered, in input order; over a curve if it must, since a number is small and the
+    // text's halo keeps the curve visible.
+    for (const bool over_curves : {false, true}) {
+      for (std::size_t i = 0; i < drawn.size(); ++i) {
+        if (done[i]) continue;
+        const std::string number = std::to_string(numbered_names_.size() + 1);
+        if ((done[i] = try_text(i, number, true, true, over_curves))) {
+          numbered_names_.push_back(chart_.markers[drawn[i].marker].name);
+        }
+      }
+    }
+    // A name with no free place at all (markers packed shoulder to shoulder) is still
+    // numbered and listed, its number beside the marker where it overlaps least badly.
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+      if (done[i]) continue;
+      canvas_.use_font(kLabelFont, true);
+      const std::string number = std::to_string(numbered_names_.size() + 1);
+      const std::vector<Label> near =
+          canvas_.labels_beside(number, drawn[i].at.x, drawn[i].at.y, gap, kText);
+      placement.place_regardless(near.front());
+      numbered_names_.push_back(chart_.markers[drawn[i].marker].name);
+      ++names_overlapping_;
     }
   }
 
-  // True if `box` hides a point of a curve other than `own`.
-  bool hides_other_curve(const Box& box, const std::vector<ChartPoint>* own) const {
-    const auto hides = [&](const std::vector<ChartPoint>& points) {
-      if (&points == own) return false;
-      return std::any_of(points.begin(), points.end(), [&](const ChartPoint& point) {
-        const double px = x(point.psi2);
-        const double py = y(point.psi1);
-        return px >= box.x0 && px <= box.x1 && py >= box.y0 && py <= box.y1;
-      });
+  // True if marker i's box is the nearest of all markers' to `box`, so the label reads as
+  // its own.
+  static bool nearest_marker_is(std::size_t i, const Box& box, const std::vector<DrawnMarker>& drawn) {
+    const auto distance = [&](PagePoint p) {
+      const double dx = std::max({box.x0 - p.x, 0.0, p.x - box.x1});
+      const double dy = std::max({box.y0 - p.y, 0.0, p.y - box.y1});
+      return std::hypot(dx, dy);
     };
-    for (const figure::ChartCurve& curve : chart_.family) {
-      if (hides(curve.points)) return true;
+    const double own = distance(drawn[i].at);
+    for (std::size_t j = 0; j < drawn.size(); ++j) {
+      if (j != i && distance(drawn[j].at) < own) return false;
     }
-    for (const figure::GraspCurve& curve : chart_.grasp_curves) {
-      if (hides(curve.curve.points)) return true;
-    }
-    return false;
+    return true;
   }
-  // The first of the curve's labels, longest first, that fits at one of its anchors.
-  void place_curve_label(const figure::ChartCurve& curve, const Rgb& colour,
-                         LabelPlacement& placement) {
+
+  // The leader from a marker's rim to the nearest point of a label's box; none if the label
+  // is too far for a short one.
+  std::optional<PageSegment> leader_to(PagePoint at, const Box& box) const {
+    const PagePoint near{std::clamp(at.x, box.x0, box.x1), std::clamp(at.y, box.y0, box.y1)};
+    const double distance = std::hypot(near.x - at.x, near.y - at.y);
+    if (distance > kLongestLeader || distance == 0.0) return std::nullopt;
+    const double rim = 1.3 * marker_size() / distance;
+    if (rim >= 1.0) return PageSegment{near, near};
+    return PageSegment{{at.x + rim * (near.x - at.x), at.y + rim * (near.y - at.y)}, near};
+  }
+
+  void draw_leaders(const std::vector<PageSegment>& leaders) {
+    canvas_.set_colour(kQuietText);
+    cairo_set_line_width(cairo_, kLeaderLineWidth);
+    for (const PageSegment& leader : leaders) {
+      cairo_move_to(cairo_, leader.from.x, leader.from.y);
+      cairo_line_to(cairo_, leader.to.x, leader.to.y);
+    }
+    cairo_stroke(cairo_);
+  }
+
+  // Marker i's name cut short with an ellipsis, longest first, down to kShortestName
+  // characters; only cuts whose kept part begins no other marker's name, so that two
+  // shortened names never read alike. Empty when even that is not unique.
+  std::vector<std::string> shortened_names(std::size_t i) {
+    const std::string& name = chart_.markers[i].name;
+    std::vector<std::string> cuts;
+    std::string kept = name;
+    std::size_t characters = 0;
+    for (const char c : name) characters += (static_cast<unsigned char>(c) & 0xC0U) != 0x80U;
+    const bool has_spaces = name.find(' ', 1) != std::string::npos;
+    while (characters > kShortestName) {
+      // One whole UTF-8 character off the end: its continuation bytes, then its first.
+      while (!kept.empty()) {
+        const auto last = static_cast<unsigned char>(kept.back());
+        kept.pop_back();
+        if ((last & 0xC0U) != 0x80U) break;
+      }
+      --characters;
+      // Cut between words where the name has them: "grasp 04: wooden…", not "grasp 04: wo…".
+      if (kept.empty() || kept.back() == ' ') continue;
+      if (has_spaces && name[kept.size()] != ' ') continue;
+      const bool unique = std::none_of(chart_.markers.begin(), chart_.markers.end(),
+                                       [&](const figure::ChartMarker& other) {
+                                         return &other != &chart_.markers[i] &&
+                                                other.name.rfind(kept, 0) == 0;
+                                       });
+      if (!unique) break;  // shorter cuts are no more unique
+      cuts.push_back(kept + "\u2026");
+    }
+    return cuts;
+  }
+
+  // "×3" beside each group of three or more markers, and beside each group that shows
+  // only one marker of each outcome.
+  void place_count_labels(LabelPlacement& placement, const std::vector<MarkerGroup>& groups,
+                          const SegmentIndex& curves) {
+    canvas_.use_font(kLabelFont, true);
+    for (const MarkerGroup& group : groups) {
+      if (group.members.size() < 3 && group.shown.size() == group.members.size()) continue;
+      const std::string text = "\u00d7" + std::to_string(group.members.size());
+      const double gap = group.ring + marker_size() + 3.0;
+      // Only close by, so that the count reads as this group's.
+      std::vector<Label> places =
+          canvas_.labels_around(text, group.centre.x, group.centre.y, kQuarterPi, gap, kText);
+      places.resize(2 * kLabelsPerRing);
+      if (!placement.place_first_free(places, [&](const Label& label) {
+            return !curves.crosses_any(grown(label.box, -1.0));
+          })) {
+        placement.place_first_free(places);
+      }
+    }
+  }
+
+  // The first of the curve's labels, longest first, that fits beside it at one of its
+  // anchors: just off the curve on either side, crossing no curve (its own included, so
+  // that no label cuts a gap in a curve), and nearer its own curve than any other.
+  void place_curve_label(const figure::ChartCurve& curve, std::size_t owner, const Rgb& colour,
+                         LabelPlacement& placement, const SegmentIndex& curves) {
     canvas_.use_font(kLabelFont);
+    const std::vector<PagePoint> points = on_page(curve.points);
+    if (points.size() < 2) return;
     std::vector<Label> places;
     for (const std::string& text : curve.labels) {
       for (const ChartPoint& anchor : curve.label_anchors) {
-        places.push_back(canvas_.label_centred_on(text, x(anchor.psi2), y(anchor.psi1), colour));
+        const PagePoint at{x(anchor.psi2), y(anchor.psi1)};
+        // The curve's direction at the anchor, from the samples either side of it.
+        const auto nearest = std::min_element(points.begin(), points.end(), [&](PagePoint a, PagePoint b) {
+          return std::hypot(a.x - at.x, a.y - at.y) < std::hypot(b.x - at.x, b.y - at.y);
+        });
+        const auto index = static_cast<std::size_t>(nearest - points.begin());
+        const PagePoint& before = points[index == 0 ? 0 : index - 1];
+        const PagePoint& after = points[std::min(index + 1, points.size() - 1)];
+        // Across the curve, as an angle counter-clockwise as seen (page y runs down).
+        const double across = std::atan2(after.x - before.x, after.y - before.y);
+        for (const double side : {0.0, kPi}) {
+          const std::vector<Label> around =
+              canvas_.labels_around(text, at.x, at.y, across + side, kCurveLabelGap, colour);
+          for (const std::size_t k : {0UL, 1UL, 2UL, kLabelsPerRing}) places.push_back(around[k]);
+        }
       }
     }
     placement.place_first_free(places, [&](const Label& label) {
-      return !hides_other_curve(grown(label.box, 1.0), &curve.points);
+      if (curves.crosses_any(label.box)) return false;
+      const PagePoint centre{0.5 * (label.box.x0 + label.box.x1), 0.5 * (label.box.y0 + label.box.y1)};
+      return curves.distance_to(centre, owner) < curves.distance_to_others(centre, owner);
     });
   }
-  void place_curve_labels(LabelPlacement& placement) {
-    for (const figure::GraspCurve& curve : chart_.grasp_curves) {
+  void place_curve_labels(LabelPlacement& placement, const SegmentIndex& curves) {
+    for (std::size_t j = 0; j < chart_.grasp_curves.size(); ++j) {
+      const figure::GraspCurve& curve = chart_.grasp_curves[j];
       // A grasp curve on top of a family curve is labelled once, by the family.
       const bool in_family = std::any_of(
           chart_.family.begin(), chart_.family.end(),
           [&](const figure::ChartCurve& family) { return family.ratio == curve.curve.ratio; });
-      if (!in_family) place_curve_label(curve.curve, grasp_curve_colour(curve), placement);
+      if (!in_family) {
+        place_curve_label(curve.curve, chart_.family.size() + j, grasp_curve_colour(curve),
+                          placement, curves);
+      }
     }
-    for (const figure::ChartCurve& curve : chart_.family) {
+    for (std::size_t i = 0; i < chart_.family.size(); ++i) {
+      const figure::ChartCurve& curve = chart_.family[i];
       const Rgb colour = data_on_chart() ? kCurveLabelBehindData : family_colour(curve.ratio);
-      place_curve_label(curve, colour, placement);
+      place_curve_label(curve, i, colour, placement, curves);
     }
   }
 
@@ -415,7 +820,27 @@ class ChartPainter {
                      "");
       }
     }
+    draw_name_list(legend);
     legend.finish();
+  }
+
+  // The names the plot could not show whole: a note that names were cut short, and the
+  // numbered markers' whole names.
+  void draw_name_list(LegendPanel& legend) {
+    if (names_shortened_ == 0 && numbered_names_.empty()) return;
+    if (!legend.heading(numbered_names_.empty() ? "Names" : "Names by number")) return;
+    if (names_shortened_ > 0) {
+      legend.note(std::to_string(names_shortened_) +
+                  (names_shortened_ == 1 ? " name" : " names") +
+                  " cut short (\u2026) to fit beside " +
+                  (names_shortened_ == 1 ? "its marker" : "their markers"));
+    }
+    if (!numbered_names_.empty()) {
+      legend.note("numbered on the chart where a name found no room");
+      for (std::size_t i = 0; i < numbered_names_.size(); ++i) {
+        legend.keyed_entry(std::to_string(i + 1), numbered_names_[i]);
+      }
+    }
   }
 
   Canvas& canvas_;
@@ -425,6 +850,13 @@ class ChartPainter {
   PageLayout layout_{};
   bool has_panel_{};
   Box panel_{};
+  // How the markers' names were shown (place_marker_labels), for the legend's note; the
+  // numbered ones' whole names, number 1 first.
+  std::size_t names_beside_{};
+  std::size_t names_led_{};
+  std::size_t names_shortened_{};
+  std::size_t names_overlapping_{};
+  std::vector<std::string> numbered_names_{};
 };
 
 }  // namespace

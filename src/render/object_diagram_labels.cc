@@ -182,7 +182,6 @@ void ObjectDiagramPainter::place_labels() {
     cairo_line_to(cairo_, near.x, near.y);
     cairo_stroke(cairo_);
   }
-  canvas_.paint_backdrops(placement.labels());
   canvas_.show_labels(placement.labels());
   for (std::size_t i = 0; i < owners.size(); ++i) {
     const Label& label = placement.labels()[i];

@@ -48,8 +48,11 @@ inline constexpr Rgb kCurveLabelBehindData = hex(0x6a6a6a);
 inline constexpr double kShadeAlpha = 0.17;
 /// Opacity of the white halo that keeps a line legible over a crowd of markers.
 inline constexpr double kHaloAlpha = 0.8;
-/// Opacity of the white backdrop behind a label drawn over data.
-inline constexpr double kBackdropAlpha = 0.88;
+/// The white halo along a label's glyph outlines (its whole width, half of it outside the
+/// glyphs) and its opacity: enough to read the text where a line crosses it, translucent
+/// so that what lies under it still shows.
+inline constexpr double kLabelHaloWidth = 2.4;
+inline constexpr double kLabelHaloAlpha = 0.7;
 
 // ---- outcomes ---------------------------------------------------------------------------
 /// The marker shapes. Contact 3 is the left support contact and contact 4 the right one,

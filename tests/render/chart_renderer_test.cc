@@ -13,6 +13,8 @@
 #include <string>
 
 #include "iglic/core/angles.h"
+#include "iglic/core/chart_geometry.h"
+#include "canvas.h"
 #include "render/image_probes.h"
 #include "support/run_binary.h"
 
@@ -252,6 +254,221 @@ TEST(ImageFormat, FromPathAndName) {
   EXPECT_EQ(image_format_from_path("a.png/chart"), std::nullopt);
   EXPECT_EQ(image_format_from_name("svg"), ImageFormat::svg);
   EXPECT_EQ(image_format_from_name("gif"), std::nullopt);
+}
+
+// ---- labels and markers that hide nothing --------------------------------------------
+
+// Twenty grasps with long names like a lab's, spread over the chart without randomness.
+figure::Chart long_names_chart() {
+  figure::ChartBuilder builder;
+  for (int i = 0; i < 20; ++i) {
+    const double psi2 = -1.25 + 0.125 * i;
+    const double psi1 = kPi - 0.95 + 1.9 * static_cast<double>((i * 7) % 20) / 19.0;
+    const double ratios[] = {-0.6, 0.3, 1.0};
+    char name[96];
+    std::snprintf(name, sizeof name, "grasp %02d: wooden block \"B\" 3 cm, trial %d of the long series",
+                  i + 1, i + 1);
+    builder.add_grasp(name, {psi1, psi2, ratios[i % 3], -0.5});
+  }
+  figure::ChartOptions options;
+  options.title = "Twenty long names";
+  return std::move(builder).finish(options);
+}
+
+// The labels inside the frame (names, counts, curves' labels) never overlap one another or
+// any marker, and stay inside the frame, however long the names.
+TEST(ChartLabels, LongNamesNeverOverlapLabelsOrMarkers) {
+  const RenderedImage image = render_image(long_names_chart(), {});
+  const PageLayout& layout = image.layout;
+  ASSERT_EQ(layout.markers.size(), 20U);
+  std::size_t names = 0;
+  for (std::size_t i = 0; i < layout.plot_labels.size(); ++i) {
+    const PlacedText& label = layout.plot_labels[i];
+    const bool numbered = label.text.find_first_not_of("0123456789") == std::string::npos;
+    names += label.text.rfind("grasp ", 0) == 0 || numbered;
+    EXPECT_TRUE(contains(layout.frame, label.box)) << label.text;
+    for (std::size_t j = 0; j < i; ++j) {
+      EXPECT_FALSE(overlaps(label.box, layout.plot_labels[j].box))
+          << label.text << " and " << layout.plot_labels[j].text;
+    }
+    for (const Box& marker : layout.markers) {
+      EXPECT_FALSE(overlaps(label.box, marker)) << label.text;
+    }
+  }
+  EXPECT_EQ(names, 20U) << "every marker's name is shown, whole, cut short or as a number";
+}
+
+// Where a name is cut short or numbered, the chart says so in its legend, and lists a
+// numbered marker's whole name.
+TEST(ChartLabels, ShortenedOrNumberedNamesAreSaidSo) {
+  const std::string directory = testing::make_scratch_directory("ShortenedOrNumberedNamesAreSaidSo");
+  const figure::Chart chart = long_names_chart();
+  const RenderedImage image = render_image(chart, {});
+  bool shortened = false;
+  std::vector<std::string> numbers;
+  for (const PlacedText& label : image.layout.plot_labels) {
+    shortened |= label.text.find("\u2026") != std::string::npos;
+    if (label.text.find_first_not_of("0123456789") == std::string::npos) numbers.push_back(label.text);
+  }
+  ASSERT_TRUE(shortened || !numbers.empty()) << "twenty long names cannot all fit whole";
+  const RenderResult pdf = render_chart(chart, {}, ImageFormat::pdf);
+  ASSERT_EQ(pdf.error, "");
+  testing::write_file(directory + "/chart.pdf", pdf.bytes);
+  std::string text;
+  ASSERT_EQ(run_shell("pdftotext -raw " + directory + "/chart.pdf - 2>&1", text), 0) << text;
+  if (shortened) {
+    EXPECT_NE(text.find("cut short"), std::string::npos) << text;
+  }
+  if (!numbers.empty()) {
+    EXPECT_NE(text.find("Names by number"), std::string::npos) << text;
+  }
+}
+
+// Names that cannot all fit whole are cut short only where what is kept tells them apart.
+TEST(ChartLabels, ShortenedNamesStayDistinct) {
+  const RenderedImage image = render_image(long_names_chart(), {});
+  std::vector<std::string> kept;
+  for (const PlacedText& label : image.layout.plot_labels) {
+    const std::size_t cut = label.text.find("\u2026");
+    if (cut != std::string::npos) kept.push_back(label.text.substr(0, cut));
+  }
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      EXPECT_NE(kept[i].rfind(kept[j], 0), 0U) << kept[i] << " reads as " << kept[j];
+      EXPECT_NE(kept[j].rfind(kept[i], 0), 0U) << kept[j] << " reads as " << kept[i];
+    }
+  }
+}
+
+// No label cuts a gap in a curve: along every curve of the default family, drawn with its
+// labels, every pixel (15) puts the curve at is dark.
+TEST(ChartLabels, CurvesHaveNoGapsUnderTheirLabels) {
+  const RenderedImage image = render_image(figure::ChartBuilder().finish({}), {});
+  ASSERT_FALSE(image.layout.plot_labels.empty());
+  for (const double ratio : figure::kDefaultRatios) {
+    int light = 0;
+    for (int i = 0; i <= 400; ++i) {
+      const double psi2 = -1.45 + 2.9 * i / 400.0;
+      const double psi1 = notes_curve(psi2, ratio);
+      if (psi1 < kHalfPi + 0.05 || psi1 > 1.5 * kPi - 0.05) continue;  // off the chart
+      if (darkest_near(image, image.layout.x_of(psi2), image.layout.y_of(psi1), 1) > 140) ++light;
+    }
+    EXPECT_EQ(light, 0) << "r = " << ratio;
+  }
+}
+
+// A label's halo never reads as a region: on Fig. 3's shaded chart, no pixel of B4 is
+// lighter than the shade except right beside a glyph.
+TEST(ChartLabels, ShadingUnderALabelStaysShaded) {
+  figure::ChartOptions options;
+  options.ratios = {-0.6};
+  options.shaded_ratio = -0.6;
+  const RenderedImage image = render_image(figure::ChartBuilder().finish(options), {});
+  const PageLayout& layout = image.layout;
+  ASSERT_EQ(layout.plot_labels.size(), 1U);
+  // Deep in B4, away from the grid: the shade's own brightness.
+  const int shade = brightness(pixel(image, static_cast<int>(layout.x_of(1.0)) + 3,
+                                     static_cast<int>(layout.y_of(1.9)) + 3));
+  ASSERT_LT(shade, 240);
+  int erased = 0;
+  for (int py = static_cast<int>(layout.frame.y0) + 3; py < layout.frame.y1 - 3; ++py) {
+    for (int px = static_cast<int>(layout.frame.x0) + 3; px < layout.frame.x1 - 3; ++px) {
+      const double psi2 = kChartPsi2Min + (px + 0.5 - layout.frame.x0) /
+                                              (layout.frame.x1 - layout.frame.x0) * kPi;
+      if (std::abs(psi2) > 1.5) continue;
+      if (layout.y_of(notes_curve(psi2, -0.6)) > py - 4) continue;  // not well inside B4
+      if (brightness(pixel(image, px, py)) > shade + 8 && darkest_near(image, px, py, 2) > 150) {
+        ++erased;
+      }
+    }
+  }
+  EXPECT_EQ(erased, 0);
+}
+
+// A jam square and a break3 triangle at the same point both show, spread out on a ring:
+// each keeps most of its area in its own colour, a few grasps or many.
+TEST(ChartMarkers, CoincidentMarkersBothShow) {
+  for (const int others : {0, 60}) {
+    figure::ChartBuilder builder;
+    builder.add_grasp("jam", {4.0, 0.3, -0.5, -0.5});
+    builder.add_grasp("break3", {4.0, 0.3, 1.0, -0.5});
+    for (int i = 0; i < others; ++i) {  // far from them, to make the chart a crowded one
+      builder.add_grasp("", {kPi - 1.0 + 0.03 * i, -1.2, 0.0, -0.5});
+    }
+    figure::ChartOptions options;
+    options.ratios.clear();
+    const figure::Chart chart = std::move(builder).finish(options);
+    ASSERT_EQ(chart.markers[0].outcome, Outcome::jam);
+    ASSERT_EQ(chart.markers[1].outcome, Outcome::break3);
+    const RenderedImage image = render_image(chart, {});
+    const double cx = image.layout.x_of(0.3);
+    const double cy = image.layout.y_of(4.0);
+    int jam = 0;
+    int break3 = 0;
+    for (int py = static_cast<int>(cy) - 25; py <= static_cast<int>(cy) + 25; ++py) {
+      for (int px = static_cast<int>(cx) - 25; px <= static_cast<int>(cx) + 25; ++px) {
+        jam += pixel(image, px, py) == 0x009E73U;
+        break3 += pixel(image, px, py) == 0x0072B2U;
+      }
+    }
+    // The square is 1.7 sizes wide, 87 pixels at 5.5 and 26 at 3, the triangle a little
+    // smaller; under the triangle only the square's corners would show.
+    const double size = others == 0 ? 5.5 : 3.0;
+    EXPECT_GT(jam, 0.25 * 1.7 * 1.7 * size * size) << others;
+    EXPECT_GT(break3, 0.25 * 1.7 * 1.7 * size * size) << others;
+  }
+}
+
+// Three grasps at one point are spread out and counted.
+TEST(ChartMarkers, ThreeAtOnePointAreCounted) {
+  figure::ChartBuilder builder;
+  for (const char* name : {"a", "b", "c"}) builder.add_grasp(name, {3.0, -0.5, -0.5, -0.5});
+  const RenderedImage image = render_image(std::move(builder).finish({}), {});
+  ASSERT_EQ(image.layout.markers.size(), 3U);
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const Box& a = image.layout.markers[i];
+      const Box& b = image.layout.markers[j];
+      EXPECT_GT(std::hypot(a.x0 - b.x0, a.y0 - b.y0), 8.0) << "spread out";
+    }
+  }
+  const bool counted = std::any_of(image.layout.plot_labels.begin(), image.layout.plot_labels.end(),
+                                   [](const PlacedText& label) { return label.text == "\u00d73"; });
+  EXPECT_TRUE(counted);
+}
+
+// Markers lie over the curves at every count: grasps on a curve, few, many or a crowd, keep
+// their colour at their centres, which no curve or curve's halo covers.
+TEST(ChartMarkers, MarkersOnACurveStayVisible) {
+  for (const int count : {20, 60, 2500}) {
+    figure::ChartBuilder builder;
+    for (int i = 0; i < count; ++i) {
+      const double psi2 = -1.3 + 2.6 * i / (count - 1);
+      // On C for -0.6, below their own C for -2: break4.
+      builder.add_grasp("", {notes_curve(psi2, -0.6), psi2, -2.0, -0.5});
+    }
+    figure::ChartOptions options;
+    options.ratios = {-0.6};
+    options.shaded_ratio = -0.6;
+    const figure::Chart chart = std::move(builder).finish(options);
+    const RenderedImage image = render_image(chart, {});
+    int hidden = 0;
+    for (int k = 0; k < 20; ++k) {
+      const figure::ChartMarker& marker = chart.markers[static_cast<std::size_t>(k * (count - 1) / 19)];
+      const double x = image.layout.x_of(marker.at.psi2);
+      const double y = image.layout.y_of(marker.at.psi1);
+      // Vermillion: much more red than blue, which neither grey nor white is.
+      bool seen = false;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const std::uint32_t rgb = pixel(image, static_cast<int>(x) + dx, static_cast<int>(y) + dy);
+          seen |= static_cast<int>((rgb >> 16) & 0xffU) - static_cast<int>(rgb & 0xffU) > 120;
+        }
+      }
+      hidden += !seen;
+    }
+    EXPECT_EQ(hidden, 0) << count << " grasps";
+  }
 }
 
 // Releases Cairo's and fontconfig's caches after the last test, so that a leak checker

@@ -44,6 +44,13 @@ struct Box {
   double y1{};
 };
 
+/// A piece of text drawn on the page, and the box it keeps clear (the text with a little
+/// padding).
+struct PlacedText {
+  std::string text{};
+  Box box{};
+};
+
 /// Where things went on the page: the frame the figure's data are drawn in, what of the
 /// figure's own plane the frame shows, and the boxes of everything drawn outside the frame
 /// (text, a legend's sample markers and lines).
@@ -53,6 +60,11 @@ struct PageLayout {
   /// the chart psi2 across and psi1 up, radians. Precondition of x_of, y_of: not empty.
   Box window{};
   std::vector<Box> labels{};
+  /// Inside the frame, for a chart: the labels drawn there (names, counts of markers that
+  /// coincide, curves' labels), and the boxes of the markers as drawn, where markers that
+  /// coincide are spread out (none are kept for a crowd of dots).
+  std::vector<PlacedText> plot_labels{};
+  std::vector<Box> markers{};
   /// Page position of a point of the figure's plane (page y runs down).
   double x_of(double x) const;
   double y_of(double y) const;
