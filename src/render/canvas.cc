@@ -507,6 +507,31 @@ std::vector<Label> Canvas::labels_around(const std::string& text, double x, doub
   return labels;
 }
 
+std::vector<Label> Canvas::labels_beside_curve(const std::string& text,
+                                               std::span<const PagePoint> curve, PagePoint anchor,
+                                               double gap, const Rgb& colour) {
+  std::vector<Label> labels;
+  if (curve.size() < 2) return labels;
+  // The curve's direction at the anchor, from the samples either side of the nearest.
+  const auto distance = [&](PagePoint p) { return std::hypot(p.x - anchor.x, p.y - anchor.y); };
+  const auto nearest = std::min_element(curve.begin(), curve.end(), [&](PagePoint a, PagePoint b) {
+    return distance(a) < distance(b);
+  });
+  const auto index = static_cast<std::size_t>(nearest - curve.begin());
+  const PagePoint& before = curve[index == 0 ? 0 : index - 1];
+  const PagePoint& after = curve[std::min(index + 1, curve.size() - 1)];
+  // Across the curve, as an angle counter-clockwise as seen (page y runs down).
+  const double across = std::atan2(after.x - before.x, after.y - before.y);
+  for (const std::size_t ring : {0UL, 1UL}) {
+    for (const double side : {0.0, kPi}) {
+      const std::vector<Label> around =
+          labels_around(text, anchor.x, anchor.y, across + side, gap, colour);
+      for (const std::size_t k : {0UL, 1UL, 2UL}) labels.push_back(around[ring * kLabelsPerRing + k]);
+    }
+  }
+  return labels;
+}
+
 void Canvas::show_labels(std::span<const Label> labels, double halo_width, double halo_alpha) {
   cairo_save(cairo_);
   cairo_set_line_join(cairo_, CAIRO_LINE_JOIN_ROUND);
@@ -517,9 +542,11 @@ void Canvas::show_labels(std::span<const Label> labels, double halo_width, doubl
     cairo_move_to(cairo_, label.baseline.x, label.baseline.y);
     cairo_text_path(cairo_, label.text.c_str());
     set_colour(kWhite, halo_alpha);
-    cairo_stroke_preserve(cairo_);
+    cairo_stroke(cairo_);
+    // The text itself as text, so that a PDF's names can be searched and copied.
     set_colour(label.colour);
-    cairo_fill(cairo_);
+    cairo_move_to(cairo_, label.baseline.x, label.baseline.y);
+    cairo_show_text(cairo_, label.text.c_str());
   }
   cairo_restore(cairo_);
 }

@@ -204,6 +204,12 @@ class Canvas {
   /// the same farther out, kLabelRings rings in all.
   std::vector<Label> labels_around(const std::string& text, double x, double y,
                                    double direction, double gap, const Rgb& colour);
+  /// Places for a label of `text` just beside the polyline `curve` at `anchor` (a point on
+  /// it), best first: its box `gap` off the curve straight across it on either side, then
+  /// turned a little either way, then the same farther off. A label placed at one of these
+  /// and crossing no line leaves the curve whole, with no gap cut for its text.
+  std::vector<Label> labels_beside_curve(const std::string& text, std::span<const PagePoint> curve,
+                                         PagePoint anchor, double gap, const Rgb& colour);
   /// The text of `labels`, each in its own font and colour over a thin translucent white
   /// halo that follows the glyphs' outlines: it keeps a label legible where a line
   /// crosses it, yet only lightens, never erases, what lies under the text, and leaves the

@@ -20,6 +20,8 @@ constexpr double kBottomRoom = 32;
 constexpr double kRightRoom = 12;
 constexpr double kHeadingRoom = 22;
 constexpr double kTickLength = 4;
+// A curve's label sits this far off its curve.
+constexpr double kInsetCurveLabelGap = 2;
 
 class ChartInset {
  public:
@@ -100,15 +102,23 @@ class ChartInset {
           canvas_.labels_beside(marker.name, at.x, at.y, kPanelMarkerSize + 3, kText);
       placement.place_first_free(std::span<const Label>(places.data(), 4));
     }
+    // Curves' labels beside their curves, crossing none, so that no curve shows a gap.
+    SegmentIndex curves(frame, 16);
+    for (const figure::ChartCurve& curve : chart_.family) curves.add_polyline(on_page(curve.points), 0);
     for (const figure::GraspCurve& curve : chart_.grasp_curves) {
+      curves.add_polyline(on_page(curve.curve.points), 0);
+    }
+    for (const figure::GraspCurve& curve : chart_.grasp_curves) {
+      const std::vector<PagePoint> points = on_page(curve.curve.points);
       std::vector<Label> places;
       for (const std::string& text : curve.curve.labels) {
         for (const ChartPoint& anchor : curve.curve.label_anchors) {
-          const PagePoint at = on_page(anchor);
-          places.push_back(canvas_.label_centred_on(text, at.x, at.y, curve_colour(curve)));
+          const std::vector<Label> beside = canvas_.labels_beside_curve(
+              text, points, on_page(anchor), kInsetCurveLabelGap, curve_colour(curve));
+          places.insert(places.end(), beside.begin(), beside.end());
         }
       }
-      placement.place_first_free(places);
+      placement.place_first_free(places, [&](const Label& label) { return !curves.crosses_any(label.box); });
     }
     for (const figure::ChartMarker& marker : chart_.markers) {
       const PagePoint at = on_page(marker.at);

@@ -36,6 +36,9 @@ constexpr std::size_t kShortestName = 8;
 // A curve's label sits this far beside the curve, off it, so that no label cuts a gap in
 // its own curve.
 constexpr double kCurveLabelGap = 2.0;
+// A curve's label is this many times nearer its own curve than any other, so that it cannot
+// be read as another's.
+constexpr double kOwnCurveMargin = 1.6;
 // The cells in which curves are indexed for keeping labels off them.
 constexpr double kCurveIndexCell = 24;
 constexpr double kQuarterPi = 0.25 * kPi;
@@ -416,16 +419,24 @@ class ChartPainter {
 
   // ---- labels -----------------------------------------------------------------------
   // Every curve on the page, for keeping labels off them: the family's curve i is owner i,
-  // the grasps' curve j owner family.size() + j.
+  // the grasps' curve j owner family.size() + j unless it is one of the family's.
   SegmentIndex curve_index() const {
     SegmentIndex index(layout_.frame, kCurveIndexCell);
     for (std::size_t i = 0; i < chart_.family.size(); ++i) {
       index.add_polyline(on_page(chart_.family[i].points), i);
     }
     for (std::size_t j = 0; j < chart_.grasp_curves.size(); ++j) {
-      index.add_polyline(on_page(chart_.grasp_curves[j].curve.points), chart_.family.size() + j);
+      index.add_polyline(on_page(chart_.grasp_curves[j].curve.points), grasp_curve_owner(j));
     }
     return index;
+  }
+  // A grasp's curve with a ratio of the family is that family curve, drawn twice: one owner.
+  std::size_t grasp_curve_owner(std::size_t j) const {
+    const auto same = std::find_if(chart_.family.begin(), chart_.family.end(), [&](const figure::ChartCurve& family) {
+      return family.ratio == chart_.grasp_curves[j].curve.ratio;
+    });
+    return same != chart_.family.end() ? static_cast<std::size_t>(same - chart_.family.begin())
+                                       : chart_.family.size() + j;
   }
 
   // How a name was shown, from the most readable way to the least: whole beside its
@@ -626,7 +637,7 @@ class ChartPainter {
 
   // The first of the curve's labels, longest first, that fits beside it at one of its
   // anchors: just off the curve on either side, crossing no curve (its own included, so
-  // that no label cuts a gap in a curve), and nearer its own curve than any other.
+  // that no label cuts a gap in a curve), and clearly nearer its own curve than any other.
   void place_curve_label(const figure::ChartCurve& curve, std::size_t owner, const Rgb& colour,
                          LabelPlacement& placement, const SegmentIndex& curves) {
     canvas_.use_font(kLabelFont);
@@ -635,27 +646,32 @@ class ChartPainter {
     std::vector<Label> places;
     for (const std::string& text : curve.labels) {
       for (const ChartPoint& anchor : curve.label_anchors) {
-        const PagePoint at{x(anchor.psi2), y(anchor.psi1)};
-        // The curve's direction at the anchor, from the samples either side of it.
-        const auto nearest = std::min_element(points.begin(), points.end(), [&](PagePoint a, PagePoint b) {
-          return std::hypot(a.x - at.x, a.y - at.y) < std::hypot(b.x - at.x, b.y - at.y);
-        });
-        const auto index = static_cast<std::size_t>(nearest - points.begin());
-        const PagePoint& before = points[index == 0 ? 0 : index - 1];
-        const PagePoint& after = points[std::min(index + 1, points.size() - 1)];
-        // Across the curve, as an angle counter-clockwise as seen (page y runs down).
-        const double across = std::atan2(after.x - before.x, after.y - before.y);
-        for (const double side : {0.0, kPi}) {
-          const std::vector<Label> around =
-              canvas_.labels_around(text, at.x, at.y, across + side, kCurveLabelGap, colour);
-          for (const std::size_t k : {0UL, 1UL, 2UL, kLabelsPerRing}) places.push_back(around[k]);
-        }
+        const std::vector<Label> beside = canvas_.labels_beside_curve(
+            text, points, {x(anchor.psi2), y(anchor.psi1)}, kCurveLabelGap, colour);
+        places.insert(places.end(), beside.begin(), beside.end());
       }
     }
-    placement.place_first_free(places, [&](const Label& label) {
-      if (curves.crosses_any(label.box)) return false;
-      const PagePoint centre{0.5 * (label.box.x0 + label.box.x1), 0.5 * (label.box.y0 + label.box.y1)};
-      return curves.distance_to(centre, owner) < curves.distance_to_others(centre, owner);
+    if (placement.place_first_free(places, [&](const Label& label) {
+          if (curves.crosses_any(label.box)) return false;
+          const PagePoint centre{0.5 * (label.box.x0 + label.box.x1),
+                                 0.5 * (label.box.y0 + label.box.y1)};
+          return kOwnCurveMargin * curves.distance_to(centre, owner) <
+                 curves.distance_to_others(centre, owner);
+        })) {
+      return;
+    }
+    // Where curves run too close for a label beside one (the middle of the family), on the
+    // curve itself, as a contour's label: the text's translucent halo lightens the curve
+    // only between its glyphs, so the curve still runs on through it, and the label
+    // crosses no other curve.
+    std::vector<Label> on_curve;
+    for (const std::string& text : curve.labels) {
+      for (const ChartPoint& anchor : curve.label_anchors) {
+        on_curve.push_back(canvas_.label_centred_on(text, x(anchor.psi2), y(anchor.psi1), colour));
+      }
+    }
+    placement.place_first_free(on_curve, [&](const Label& label) {
+      return !curves.crosses_any(grown(label.box, 1.0), owner);
     });
   }
   void place_curve_labels(LabelPlacement& placement, const SegmentIndex& curves) {
@@ -666,8 +682,8 @@ class ChartPainter {
           chart_.family.begin(), chart_.family.end(),
           [&](const figure::ChartCurve& family) { return family.ratio == curve.curve.ratio; });
       if (!in_family) {
-        place_curve_label(curve.curve, chart_.family.size() + j, grasp_curve_colour(curve),
-                          placement, curves);
+        place_curve_label(curve.curve, grasp_curve_owner(j), grasp_curve_colour(curve), placement,
+                          curves);
       }
     }
     for (std::size_t i = 0; i < chart_.family.size(); ++i) {

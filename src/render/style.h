@@ -52,7 +52,7 @@ inline constexpr double kHaloAlpha = 0.8;
 /// glyphs) and its opacity: enough to read the text where a line crosses it, translucent
 /// so that what lies under it still shows.
 inline constexpr double kLabelHaloWidth = 2.4;
-inline constexpr double kLabelHaloAlpha = 0.7;
+inline constexpr double kLabelHaloAlpha = 0.6;
 
 // ---- outcomes ---------------------------------------------------------------------------
 /// The marker shapes. Contact 3 is the left support contact and contact 4 the right one,

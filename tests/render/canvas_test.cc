@@ -310,5 +310,95 @@ TEST_F(CanvasTest, LabelsAroundAPointComeInRings) {
   }
 }
 
+// A label's halo lightens only what is right beside its glyphs: a curve through the label
+// stays dark along its whole length, and everywhere else in the label's box a region's
+// shading keeps its colour exactly.
+TEST_F(CanvasTest, LabelHaloNeverErasesALineOrAShade) {
+  canvas_.use_font(kLabelFont);
+  // A region's shading over the left half, a curve's line across the whole canvas.
+  canvas_.set_colour(outcome_colour(Outcome::break4), kShadeAlpha);
+  canvas_.add_rectangle({0, 0, 200, kHeight});
+  cairo_fill(cairo_.get());
+  const std::uint32_t shade = pixel(100, 50);
+  canvas_.set_colour(kCurve);
+  cairo_set_line_width(cairo_.get(), kCurveLineWidth);
+  cairo_move_to(cairo_.get(), 0, 150.5);
+  cairo_line_to(cairo_.get(), kWidth, 150.5);
+  cairo_stroke(cairo_.get());
+  const std::vector<Label> labels{canvas_.label_centred_on("r = \u22120.6", 100, 150.5, kText),
+                                  canvas_.label_centred_on("r = 0.3 (shaded)", 100, 60, kText)};
+  canvas_.show_labels(labels);
+
+  for (int x = static_cast<int>(labels[0].box.x0); x <= static_cast<int>(labels[0].box.x1); ++x) {
+    const std::uint32_t rgb = pixel(x, 150);
+    const int mean = static_cast<int>(((rgb >> 16) & 0xffU) + ((rgb >> 8) & 0xffU) + (rgb & 0xffU)) / 3;
+    // The line is 0x4a (74) grey: under the halo it stays far darker than a backdrop's
+    // white (233 under the old one) would leave it.
+    EXPECT_LT(mean, 200) << "the line is erased at x = " << x;
+  }
+  const Box& box = labels[1].box;
+  int kept = 0;
+  int all = 0;
+  for (int y = static_cast<int>(box.y0); y < static_cast<int>(box.y1); ++y) {
+    for (int x = static_cast<int>(box.x0); x < static_cast<int>(box.x1); ++x) {
+      kept += pixel(x, y) == shade;
+      ++all;
+    }
+  }
+  EXPECT_GT(kept, all / 2) << "most of a label's box keeps the shade";
+  // Its corners, clear of the glyphs, keep it exactly.
+  EXPECT_EQ(pixel(static_cast<int>(box.x0) + 1, static_cast<int>(box.y0) + 1), shade);
+  EXPECT_EQ(pixel(static_cast<int>(box.x1) - 1, static_cast<int>(box.y1) - 1), shade);
+}
+
+// A segment crosses a box when any part of it lies inside, even with both ends outside.
+TEST(Segments, CrossBoxesThroughAnyPart) {
+  const Box box{10, 10, 20, 20};
+  EXPECT_TRUE(crosses({{0, 0}, {30, 30}}, box));   // through, both ends outside
+  EXPECT_TRUE(crosses({{15, 15}, {16, 16}}, box));  // wholly inside
+  EXPECT_TRUE(crosses({{0, 15}, {12, 15}}, box));   // one end inside
+  EXPECT_FALSE(crosses({{0, 25}, {30, 25}}, box));  // passes below
+  EXPECT_FALSE(crosses({{0, 10}, {9, 0}}, box));    // passes the corner by
+  EXPECT_FALSE(crosses({{25, 0}, {25, 30}}, box));  // vertical, to the right
+}
+
+// The index finds the polylines crossing a box, leaves out the owner asked to, and tells
+// how far a point is from one owner's lines and from the others'.
+TEST(Segments, IndexFindsWhatCrossesABox) {
+  SegmentIndex index({0, 0, 300, 200}, 24);
+  const std::vector<PagePoint> low{{0, 150}, {150, 150}, {300, 150}};
+  const std::vector<PagePoint> slanted{{0, 0}, {300, 200}};
+  index.add_polyline(low, 0);
+  index.add_polyline(slanted, 1);
+  EXPECT_TRUE(index.crosses_any({140, 140, 160, 160}));
+  EXPECT_FALSE(index.crosses_any({140, 140, 160, 160}, 0)) << "only owner 0 crosses it";
+  EXPECT_TRUE(index.crosses_any({145, 95, 155, 105}, 0)) << "the slanted line crosses it";
+  EXPECT_FALSE(index.crosses_any({20, 60, 60, 100}));
+  EXPECT_DOUBLE_EQ(index.distance_to({100, 160}, 0), 10.0);
+  EXPECT_GT(index.distance_to_others({100, 160}, 0), 10.0);
+}
+
+// A keyed entry wraps its text on the column, on at most kKeyedEntryLines lines, and a note
+// wraps across the whole column.
+TEST_F(CanvasTest, KeyedEntriesAndNotesWrapOnTheColumn) {
+  const Box column{250, 20, 390, 280};
+  std::vector<Box> labels;
+  LegendPanel legend(canvas_, column, 280, labels);
+  ASSERT_TRUE(legend.heading("Names by number"));
+  legend.note("numbered on the chart where a name found no room");
+  legend.keyed_entry("1", "grasp 04: wooden block \"B\" 3 cm, trial 4 of the long series");
+  legend.keyed_entry("2", std::string(400, 'x') + " and more");
+  legend.finish();
+  ASSERT_EQ(legend.shown().size(), 3U);
+  EXPECT_TRUE(legend.left_out().empty());
+  for (std::size_t i = 0; i + 1 < labels.size(); ++i) {
+    EXPECT_GE(labels[i].x0, column.x0 - 1) << i;
+    EXPECT_LE(labels[i].x1, column.x1 + 1) << i;
+  }
+  // The heading, the note on more than one line, each key with up to three lines.
+  EXPECT_GE(labels.size(), 1U + 2U + 2U + 2U + 1U);
+  EXPECT_LE(labels.size(), 1U + 4U + 4U + 4U + 1U);
+}
+
 }  // namespace
 }  // namespace iglic::render

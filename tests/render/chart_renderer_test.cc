@@ -340,18 +340,19 @@ TEST(ChartLabels, ShortenedNamesStayDistinct) {
   }
 }
 
-// No label cuts a gap in a curve: along every curve of the default family, drawn with its
-// labels, every pixel (15) puts the curve at is dark.
+// No label cuts a gap in a curve: along every curve of the default family, drawn with all
+// its labels, every pixel (15) puts the curve at stays far darker than the background,
+// under a label too (an opaque backdrop left a gap of white about 20 pixels long).
 TEST(ChartLabels, CurvesHaveNoGapsUnderTheirLabels) {
   const RenderedImage image = render_image(figure::ChartBuilder().finish({}), {});
-  ASSERT_FALSE(image.layout.plot_labels.empty());
+  ASSERT_EQ(image.layout.plot_labels.size(), figure::kDefaultRatios.size());
   for (const double ratio : figure::kDefaultRatios) {
     int light = 0;
     for (int i = 0; i <= 400; ++i) {
       const double psi2 = -1.45 + 2.9 * i / 400.0;
       const double psi1 = notes_curve(psi2, ratio);
       if (psi1 < kHalfPi + 0.05 || psi1 > 1.5 * kPi - 0.05) continue;  // off the chart
-      if (darkest_near(image, image.layout.x_of(psi2), image.layout.y_of(psi1), 1) > 140) ++light;
+      if (darkest_near(image, image.layout.x_of(psi2), image.layout.y_of(psi1), 1) > 200) ++light;
     }
     EXPECT_EQ(light, 0) << "r = " << ratio;
   }
