@@ -131,20 +131,29 @@ bool SegmentIndex::crosses_any(const Box& box, std::size_t except) const {
   return false;
 }
 
-double SegmentIndex::distance_to(PagePoint point, std::size_t owner) const {
+double SegmentIndex::nearest(PagePoint point, std::size_t owner, bool of_owner) const {
+  // Only the cells within kNearby of the point: a label's line is close by, or none is.
+  const Box near{point.x - kNearby, point.y - kNearby, point.x + kNearby, point.y + kNearby};
+  const CellRange range = cells_of(near);
   double nearest = std::numeric_limits<double>::infinity();
-  for (const Piece& piece : pieces_) {
-    if (piece.owner == owner) nearest = std::min(nearest, distance_to_segment(point, piece.segment));
+  for (std::size_t row = range.row0; row <= range.row1; ++row) {
+    for (std::size_t column = range.column0; column <= range.column1; ++column) {
+      for (const std::size_t index : cells_[row * columns_ + column]) {
+        const Piece& piece = pieces_[index];
+        if ((piece.owner == owner) != of_owner) continue;
+        nearest = std::min(nearest, distance_to_segment(point, piece.segment));
+      }
+    }
   }
-  return nearest;
+  return nearest <= kNearby ? nearest : std::numeric_limits<double>::infinity();
+}
+
+double SegmentIndex::distance_to(PagePoint point, std::size_t owner) const {
+  return nearest(point, owner, true);
 }
 
 double SegmentIndex::distance_to_others(PagePoint point, std::size_t owner) const {
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const Piece& piece : pieces_) {
-    if (piece.owner != owner) nearest = std::min(nearest, distance_to_segment(point, piece.segment));
-  }
-  return nearest;
+  return nearest(point, owner, false);
 }
 
 // ---- canvas -----------------------------------------------------------------------------
@@ -450,6 +459,28 @@ Label Canvas::label_at(const std::string& text, double x, double y, const Rgb& c
           font_bold_};
 }
 
+namespace {
+// A text measured once, for the many places a label of it may go: measuring is most of
+// the cost of placing labels.
+struct MeasuredText {
+  Box at_origin{};  // its text_box with the left end of the baseline at (0, 0)
+  double width{};
+  double centring{};  // what centred_baseline adds to y
+};
+
+MeasuredText measure(Canvas& canvas, const std::string& text) {
+  const cairo_font_extents_t font = canvas.font_extents();
+  return {canvas.text_box(text, 0, 0), canvas.text_width(text), 0.5 * (font.ascent - font.descent)};
+}
+
+Label label_of(const MeasuredText& measured, const std::string& text, double x, double y,
+               const Rgb& colour, double size, bool bold) {
+  const Box& b = measured.at_origin;
+  return {text, {x, y}, grown({x + b.x0, y + b.y0, x + b.x1, y + b.y1}, kLabelPadding), colour,
+          size, bold};
+}
+}  // namespace
+
 Label Canvas::label_centred_on(const std::string& text, double x, double y,
                                const Rgb& colour) {
   return label_at(text, x - 0.5 * text_width(text), centred_baseline(y), colour);
@@ -457,8 +488,9 @@ Label Canvas::label_centred_on(const std::string& text, double x, double y,
 
 std::vector<Label> Canvas::labels_beside(const std::string& text, double x, double y,
                                          double gap, const Rgb& colour) {
-  const double width = text_width(text);
-  const double middle = centred_baseline(y);
+  const MeasuredText measured = measure(*this, text);
+  const double width = measured.width;
+  const double middle = y + measured.centring;
   // Above, the baseline sits about the label font's descent over the gap, below about its
   // ascent under it; the column's rows are a padded label's height apart.
   std::vector<PagePoint> places{{x + gap, middle},
@@ -474,33 +506,47 @@ std::vector<Label> Canvas::labels_beside(const std::string& text, double x, doub
   }
   std::vector<Label> labels;
   labels.reserve(places.size());
-  for (const PagePoint& place : places) labels.push_back(label_at(text, place.x, place.y, colour));
+  for (const PagePoint& place : places) {
+    labels.push_back(label_of(measured, text, place.x, place.y, colour, font_size_, font_bold_));
+  }
   return labels;
 }
 
+namespace {
+// A label of measured text whose box's nearest point is `reach` from (x, y) in the
+// direction `angle` (radians, counter-clockwise as seen on the page): the box slides along
+// it, to one side past the diagonals and centred straight on. Centring it on a line
+// through the point instead would swing a wide box back over the point at the diagonals,
+// onto whatever the point lies on.
+Label label_toward(const MeasuredText& measured, double height, const std::string& text, double x,
+                   double y, double angle, double reach, const Rgb& colour, double size, bool bold) {
+  const double ux = std::cos(angle);
+  const double uy = -std::sin(angle);
+  const auto side = [](double u) { return std::clamp(u * std::sqrt(2.0), -1.0, 1.0); };
+  // Centred there, as label_centred_on places it.
+  const double centre_x = x + reach * ux + 0.5 * measured.width * side(ux);
+  const double centre_y = y + reach * uy + 0.5 * height * side(uy);
+  return label_of(measured, text, centre_x - 0.5 * measured.width, centre_y + measured.centring,
+                  colour, size, bold);
+}
+}  // namespace
+
 std::vector<Label> Canvas::labels_around(const std::string& text, double x, double y,
                                          double direction, double gap, const Rgb& colour) {
-  const double width = text_width(text);
+  const MeasuredText measured = measure(*this, text);
   const cairo_font_extents_t font = font_extents();
   const double height = font.ascent + font.descent;
   // Farther out in steps that grow, so that a crowded point still finds room nearby.
   static constexpr std::array<double, kLabelRings> kFarther{0, 10, 24, 42, 66};
   std::vector<Label> labels;
+  labels.reserve(kLabelsPerRing * kLabelRings);
   for (const double farther : kFarther) {
     for (int turn = 0; turn <= 8; ++turn) {
       for (const double sign : {1.0, -1.0}) {
         if ((turn == 0 || turn == 8) && sign < 0) continue;
-        const double angle = direction + sign * turn * kPi / 8;
-        const double ux = std::cos(angle);
-        const double uy = -std::sin(angle);
-        // The box's nearest point `gap + farther` from the point in this direction: the
-        // box slides along it, to one side past the diagonals and centred straight on.
-        // Centring it on a line through the point instead would swing a wide box back over
-        // the point at the diagonals, onto whatever the point lies on.
-        const double reach = gap + farther;
-        const auto side = [](double u) { return std::clamp(u * std::sqrt(2.0), -1.0, 1.0); };
-        labels.push_back(label_centred_on(text, x + reach * ux + 0.5 * width * side(ux),
-                                          y + reach * uy + 0.5 * height * side(uy), colour));
+        labels.push_back(label_toward(measured, height, text, x, y,
+                                      direction + sign * turn * kPi / 8, gap + farther, colour,
+                                      font_size_, font_bold_));
       }
     }
   }
@@ -513,20 +559,29 @@ std::vector<Label> Canvas::labels_beside_curve(const std::string& text,
   std::vector<Label> labels;
   if (curve.size() < 2) return labels;
   // The curve's direction at the anchor, from the samples either side of the nearest.
-  const auto distance = [&](PagePoint p) { return std::hypot(p.x - anchor.x, p.y - anchor.y); };
+  const auto distance2 = [&](PagePoint p) {
+    return (p.x - anchor.x) * (p.x - anchor.x) + (p.y - anchor.y) * (p.y - anchor.y);
+  };
   const auto nearest = std::min_element(curve.begin(), curve.end(), [&](PagePoint a, PagePoint b) {
-    return distance(a) < distance(b);
+    return distance2(a) < distance2(b);
   });
   const auto index = static_cast<std::size_t>(nearest - curve.begin());
   const PagePoint& before = curve[index == 0 ? 0 : index - 1];
   const PagePoint& after = curve[std::min(index + 1, curve.size() - 1)];
   // Across the curve, as an angle counter-clockwise as seen (page y runs down).
   const double across = std::atan2(after.x - before.x, after.y - before.y);
-  for (const std::size_t ring : {0UL, 1UL}) {
+  const MeasuredText measured = measure(*this, text);
+  const cairo_font_extents_t font = font_extents();
+  const double height = font.ascent + font.descent;
+  // Straight across on either side, then turned an eighth of pi either way; then the same
+  // 10 farther off, as labels_around's first two rings.
+  for (const double farther : {0.0, 10.0}) {
     for (const double side : {0.0, kPi}) {
-      const std::vector<Label> around =
-          labels_around(text, anchor.x, anchor.y, across + side, gap, colour);
-      for (const std::size_t k : {0UL, 1UL, 2UL}) labels.push_back(around[ring * kLabelsPerRing + k]);
+      for (const double turn : {0.0, kPi / 8, -kPi / 8}) {
+        labels.push_back(label_toward(measured, height, text, anchor.x, anchor.y,
+                                      across + side + turn, gap + farther, colour, font_size_,
+                                      font_bold_));
+      }
     }
   }
   return labels;

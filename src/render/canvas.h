@@ -95,11 +95,13 @@ class SegmentIndex {
   /// True if a segment of an owner other than `except` crosses `box`.
   bool crosses_any(const Box& box, std::size_t except = kNoOwner) const;
   /// The distance from `point` to the nearest segment of `owner`, or to the nearest of any
-  /// other owner: for telling which line a label sits beside. Infinite when there is none.
+  /// other owner: for telling which line a label sits beside. Infinite when there is none
+  /// within kNearby.
   double distance_to(PagePoint point, std::size_t owner) const;
   double distance_to_others(PagePoint point, std::size_t owner) const;
 
   static constexpr std::size_t kNoOwner = static_cast<std::size_t>(-1);
+  static constexpr double kNearby = 80;
 
  private:
   struct Piece {
@@ -111,6 +113,7 @@ class SegmentIndex {
     std::size_t column0{}, row0{}, column1{}, row1{};
   };
   CellRange cells_of(const Box& box) const;
+  double nearest(PagePoint point, std::size_t owner, bool of_owner) const;
 
   Box bounds_;
   double cell_;
