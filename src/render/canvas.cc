@@ -46,6 +46,21 @@ bool LabelPlacement::place_first_free(std::span<const Label> candidates,
   return true;
 }
 
+bool LabelPlacement::place_first_clear_of_labels(
+    std::span<const Label> candidates, const std::function<bool(const Label&)>& acceptable) {
+  const auto clear = [&](const Label& label) {
+    return contains(bounds_, label.box) &&
+           std::none_of(labels_.begin(), labels_.end(),
+                        [&](const Label& placed) { return overlaps(label.box, placed.box); });
+  };
+  const auto chosen = std::find_if(candidates.begin(), candidates.end(), [&](const Label& label) {
+    return clear(label) && (!acceptable || acceptable(label));
+  });
+  if (chosen == candidates.end()) return false;
+  place_regardless(*chosen);
+  return true;
+}
+
 void LabelPlacement::place_regardless(Label label) {
   occupied_.push_back(label.box);
   labels_.push_back(std::move(label));

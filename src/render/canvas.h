@@ -61,6 +61,11 @@ class LabelPlacement {
   /// accepts. Returns false, placing nothing, if there is none.
   bool place_first_free(std::span<const Label> candidates,
                         const std::function<bool(const Label&)>& acceptable = {});
+  /// Places the first of `candidates` that lies within the bounds, overlaps no label placed
+  /// so far and that `acceptable` accepts, whatever it covers of what was occupied from the
+  /// start: for a label that matters more than what it would cover. False if there is none.
+  bool place_first_clear_of_labels(std::span<const Label> candidates,
+                                   const std::function<bool(const Label&)>& acceptable = {});
   /// Places `label` where it is, free or not: for a label that must be shown somewhere.
   void place_regardless(Label label);
 

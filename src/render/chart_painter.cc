@@ -352,8 +352,10 @@ class ChartPainter {
     return drawn;
   }
 
-  // A group's ring, thin and quiet, with a dot at the point its markers share.
+  // A group's ring, thin and quiet, with a dot at the point its markers share; among many
+  // small markers, where rings would be clutter, the markers side by side say it alone.
   void draw_rings(const std::vector<MarkerGroup>& groups) {
+    if (chart_.density != figure::MarkerDensity::few) return;
     cairo_set_line_width(cairo_, kCoincidentRingWidth);
     for (const MarkerGroup& group : groups) {
       if (group.ring == 0) continue;
@@ -651,15 +653,13 @@ class ChartPainter {
         places.insert(places.end(), beside.begin(), beside.end());
       }
     }
-    if (placement.place_first_free(places, [&](const Label& label) {
-          if (curves.crosses_any(label.box)) return false;
-          const PagePoint centre{0.5 * (label.box.x0 + label.box.x1),
-                                 0.5 * (label.box.y0 + label.box.y1)};
-          return kOwnCurveMargin * curves.distance_to(centre, owner) <
-                 curves.distance_to_others(centre, owner);
-        })) {
-      return;
-    }
+    const auto beside_own = [&](const Label& label) {
+      if (curves.crosses_any(label.box)) return false;
+      const PagePoint centre{0.5 * (label.box.x0 + label.box.x1), 0.5 * (label.box.y0 + label.box.y1)};
+      return kOwnCurveMargin * curves.distance_to(centre, owner) <
+             curves.distance_to_others(centre, owner);
+    };
+    if (placement.place_first_free(places, beside_own)) return;
     // Where curves run too close for a label beside one (the middle of the family), on the
     // curve itself, as a contour's label: the text's translucent halo lightens the curve
     // only between its glyphs, so the curve still runs on through it, and the label
@@ -670,9 +670,16 @@ class ChartPainter {
         on_curve.push_back(canvas_.label_centred_on(text, x(anchor.psi2), y(anchor.psi1), colour));
       }
     }
-    placement.place_first_free(on_curve, [&](const Label& label) {
+    const auto crosses_no_other = [&](const Label& label) {
       return !curves.crosses_any(grown(label.box, 1.0), owner);
-    });
+    };
+    if (placement.place_first_free(on_curve, crosses_no_other)) return;
+    // Among many markers there may be no free place at all; a curve that says which it is
+    // matters more than the few markers its text lies over, which the halo only lightens.
+    if (chart_.density != figure::MarkerDensity::few &&
+        !placement.place_first_clear_of_labels(places, beside_own)) {
+      placement.place_first_clear_of_labels(on_curve, crosses_no_other);
+    }
   }
   void place_curve_labels(LabelPlacement& placement, const SegmentIndex& curves) {
     for (std::size_t j = 0; j < chart_.grasp_curves.size(); ++j) {
