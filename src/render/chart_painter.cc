@@ -30,6 +30,9 @@ constexpr double kCoincidentDotRadius = 1.3;
 // so that it still reads as that marker's.
 constexpr double kLongestLeader = 48;
 constexpr double kLeaderLineWidth = 0.8;
+// A marker's number, the last resort, may go farther off, on a leader up to this long.
+constexpr double kFartherNumber = 70;
+constexpr double kLongestFarLeader = 150;
 // A name is cut short to no fewer characters than this, and only where what is kept still
 // tells it apart from every other name; beyond that it becomes a number.
 constexpr std::size_t kShortestName = 8;
@@ -458,21 +461,38 @@ class ChartPainter {
     std::vector<bool> done(drawn.size(), false);
     for (std::size_t i = 0; i < drawn.size(); ++i) done[i] = chart_.markers[drawn[i].marker].name.empty();
     // True if a label at `box`, joined to marker `i` by `leader` if any, hides nothing,
-    // reads as that marker's and crosses no leader.
+    // reads as that marker's and crosses no leader; the leader, unless `over_markers`,
+    // passes over no other marker or label.
     const auto clear = [&](std::size_t i, const Box& box, const std::optional<PageSegment>& leader,
-                           bool over_curves) {
+                           bool over_curves, bool over_markers = false) {
       if (!over_curves && curves.crosses_any(grown(box, -1.0))) return false;
       for (const PageSegment& other : leaders) {
         if (crosses(other, box)) return false;
       }
       if (!leader) return nearest_marker_is(i, box, drawn);
-      for (std::size_t j = 0; j < boxes.size(); ++j) {
+      for (std::size_t j = 0; j < boxes.size() && !over_markers; ++j) {
         if (j != i && crosses(*leader, boxes[j])) return false;
       }
       for (const Label& placed : placement.labels()) {
-        if (crosses(*leader, placed.box)) return false;
+        if (!over_markers && crosses(*leader, placed.box)) return false;
       }
       return true;
+    };
+    // The first of `places` from `first` on that is free and clear, joined to marker i by a
+    // leader line at most `longest` long.
+    const auto place_led = [&](std::size_t i, const std::vector<Label>& places, std::size_t first,
+                               double longest, bool over_curves, bool over_markers = false) {
+      const PagePoint at = drawn[i].at;
+      for (std::size_t k = first; k < places.size(); ++k) {
+        const Label& label = places[k];
+        if (!placement.is_free(label.box)) continue;
+        const std::optional<PageSegment> leader = leader_to(at, label.box, longest);
+        if (!leader || !clear(i, label.box, leader, over_curves, over_markers)) continue;
+        placement.place_regardless(label);
+        leaders.push_back(*leader);
+        return true;
+      }
+      return false;
     };
     // Tries `text` beside marker i, then (if `led`) a little away with a leader line.
     const auto try_text = [&](std::size_t i, const std::string& text, bool led, bool bold,
@@ -488,16 +508,7 @@ class ChartPainter {
       }
       if (!led) return false;
       const std::vector<Label> around = canvas_.labels_around(text, at.x, at.y, 0.0, gap, kText);
-      for (std::size_t k = kLabelsPerRing; k < around.size(); ++k) {
-        const Label& label = around[k];
-        if (!placement.is_free(label.box)) continue;
-        const std::optional<PageSegment> leader = leader_to(at, label.box);
-        if (!leader || !clear(i, label.box, leader, over_curves)) continue;
-        placement.place_regardless(label);
-        leaders.push_back(*leader);
-        return true;
-      }
-      return false;
+      return place_led(i, around, kLabelsPerRing, kLongestLeader, over_curves);
     };
     // Whole names beside, then with a leader; off the curves if they can be, else across
     // one, which the text's halo keeps in view (a whole name reads better than a cut one).
@@ -534,8 +545,26 @@ class ChartPainter {
         }
       }
     }
-    // A name with no free place at all (markers packed shoulder to shoulder) is still
-    // numbered and listed, its number beside the marker where it overlaps least badly.
+    // Markers packed shoulder to shoulder: the number farther off, on a longer leader,
+    // which may pass over the marker's neighbours and their labels to get out of the pack
+    // (drawn under the labels, whose halos keep them legible over it).
+    for (const bool over_markers : {false, true}) {
+      for (std::size_t i = 0; i < drawn.size(); ++i) {
+        if (done[i]) continue;
+        canvas_.use_font(kLabelFont, true);
+        const std::string number = std::to_string(numbered_names_.size() + 1);
+        std::vector<Label> far = canvas_.labels_around(number, drawn[i].at.x, drawn[i].at.y, 0.0,
+                                                       gap, kText);
+        const std::vector<Label> farther = canvas_.labels_around(
+            number, drawn[i].at.x, drawn[i].at.y, 0.0, gap + kFartherNumber, kText);
+        far.insert(far.end(), farther.begin(), farther.end());
+        if ((done[i] = place_led(i, far, 0, kLongestFarLeader, true, over_markers))) {
+          numbered_names_.push_back(chart_.markers[drawn[i].marker].name);
+        }
+      }
+    }
+    // A name with no free place at all is still numbered and listed, its number beside the
+    // marker, overlapping what it must.
     for (std::size_t i = 0; i < drawn.size(); ++i) {
       if (done[i]) continue;
       canvas_.use_font(kLabelFont, true);
@@ -565,10 +594,10 @@ class ChartPainter {
 
   // The leader from a marker's rim to the nearest point of a label's box; none if the label
   // is too far for a short one.
-  std::optional<PageSegment> leader_to(PagePoint at, const Box& box) const {
+  std::optional<PageSegment> leader_to(PagePoint at, const Box& box, double longest) const {
     const PagePoint near{std::clamp(at.x, box.x0, box.x1), std::clamp(at.y, box.y0, box.y1)};
     const double distance = std::hypot(near.x - at.x, near.y - at.y);
-    if (distance > kLongestLeader || distance == 0.0) return std::nullopt;
+    if (distance > longest || distance == 0.0) return std::nullopt;
     const double rim = 1.3 * marker_size() / distance;
     if (rim >= 1.0) return PageSegment{near, near};
     return PageSegment{{at.x + rim * (near.x - at.x), at.y + rim * (near.y - at.y)}, near};

@@ -6,6 +6,7 @@
 #include <cairo.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <regex>
@@ -298,6 +299,23 @@ TEST(ChartLabels, LongNamesNeverOverlapLabelsOrMarkers) {
   EXPECT_EQ(names, 20U) << "every marker's name is shown, whole, cut short or as a number";
 }
 
+// Names that cross a curve do not erase it: along every curve of the family (light grey
+// behind the data, 0x9c) no pixel is lighter than the halo leaves it (215), where an
+// opaque backdrop left 243.
+TEST(ChartLabels, NamesAcrossACurveLeaveItVisible) {
+  const RenderedImage image = render_image(long_names_chart(), {});
+  for (const double ratio : figure::kDefaultRatios) {
+    int erased = 0;
+    for (int i = 0; i <= 400; ++i) {
+      const double psi2 = -1.45 + 2.9 * i / 400.0;
+      const double psi1 = notes_curve(psi2, ratio);
+      if (psi1 < kHalfPi + 0.05 || psi1 > 1.5 * kPi - 0.05) continue;  // off the chart
+      if (darkest_near(image, image.layout.x_of(psi2), image.layout.y_of(psi1), 1) > 230) ++erased;
+    }
+    EXPECT_EQ(erased, 0) << "r = " << ratio;
+  }
+}
+
 // Where a name is cut short or numbered, the chart says so in its legend, and lists a
 // numbered marker's whole name.
 TEST(ChartLabels, ShortenedOrNumberedNamesAreSaidSo) {
@@ -322,6 +340,46 @@ TEST(ChartLabels, ShortenedOrNumberedNamesAreSaidSo) {
   if (!numbers.empty()) {
     EXPECT_NE(text.find("Names by number"), std::string::npos) << text;
   }
+}
+
+// Names that differ only at their ends cannot be cut short and still be told apart: where
+// a block of markers leaves them no room whole, the markers are numbered, each number by
+// its marker, and the legend lists the whole names by number.
+TEST(ChartLabels, NamesThatCannotBeShortenedAreNumbered) {
+  figure::ChartBuilder builder;
+  for (int i = 0; i < 12; ++i) {
+    builder.add_grasp("the long series of trials with the wooden block, number " + std::to_string(i + 1),
+                      {kPi + 0.1 * (i % 4), -0.2 + 0.1 * (i / 4), 0.0, -0.5});
+  }
+  figure::ChartOptions options;
+  options.ratios.clear();
+  const figure::Chart chart = std::move(builder).finish(options);
+  const RenderedImage image = render_image(chart, {});
+  std::vector<int> numbers;
+  for (const PlacedText& label : image.layout.plot_labels) {
+    EXPECT_EQ(label.text.find("…"), std::string::npos) << "cut short: " << label.text;
+    if (label.text.find_first_not_of("0123456789") == std::string::npos) {
+      numbers.push_back(std::stoi(label.text));
+    }
+    for (const PlacedText& other : image.layout.plot_labels) {
+      if (&other != &label) {
+        EXPECT_FALSE(overlaps(label.box, other.box)) << label.text;
+      }
+    }
+    for (const Box& marker : image.layout.markers) EXPECT_FALSE(overlaps(label.box, marker)) << label.text;
+  }
+  ASSERT_FALSE(numbers.empty());
+  std::sort(numbers.begin(), numbers.end());
+  for (std::size_t i = 0; i < numbers.size(); ++i) EXPECT_EQ(numbers[i], static_cast<int>(i + 1));
+
+  const std::string directory = testing::make_scratch_directory("NamesThatCannotBeShortenedAreNumbered");
+  const RenderResult pdf = render_chart(chart, {}, ImageFormat::pdf);
+  ASSERT_EQ(pdf.error, "");
+  testing::write_file(directory + "/chart.pdf", pdf.bytes);
+  std::string text;
+  ASSERT_EQ(run_shell("pdftotext -raw " + directory + "/chart.pdf - 2>&1", text), 0) << text;
+  EXPECT_NE(text.find("Names by number"), std::string::npos) << text;
+  EXPECT_NE(text.find("numbered on the chart"), std::string::npos) << text;
 }
 
 // Names that cannot all fit whole are cut short only where what is kept tells them apart.
