@@ -170,6 +170,7 @@ class ChartPainter {
     if (chart_.density == figure::MarkerDensity::crowd) {
       draw_dots();
       draw_curve_traces();
+      count_shared_dots();
     } else {
       draw_markers(drawn);
     }
@@ -407,6 +408,27 @@ class ChartPainter {
         any = true;
       }
       if (any) canvas_.paint_marker_path(outcome_shape(outcome), outcome_colour(outcome), s, 0.0);
+    }
+  }
+
+  // A crowd's dots are not spread out: count the grasps at exactly the same point as
+  // another, which their one dot hides, for the legend to say so.
+  void count_shared_dots() {
+    std::vector<ChartPoint> points;
+    points.reserve(chart_.markers.size());
+    for (const figure::ChartMarker& marker : chart_.markers) points.push_back(marker.at);
+    const auto before = [](const ChartPoint& a, const ChartPoint& b) {
+      return a.psi2 < b.psi2 || (a.psi2 == b.psi2 && a.psi1 < b.psi1);
+    };
+    const auto same = [](const ChartPoint& a, const ChartPoint& b) {
+      return a.psi2 == b.psi2 && a.psi1 == b.psi1;
+    };
+    std::sort(points.begin(), points.end(), before);
+    for (std::size_t i = 0; i < points.size();) {
+      std::size_t j = i + 1;
+      while (j < points.size() && same(points[i], points[j])) ++j;
+      if (j - i > 1) shared_dots_ += j - i;
+      i = j;
     }
   }
 
@@ -876,9 +898,14 @@ class ChartPainter {
     legend.finish();
   }
 
-  // The names the plot could not show whole: a note that names were cut short, and the
-  // numbered markers' whole names.
+  // What the plot could not show as it is: the grasps of a crowd that share a dot, and the
+  // names it could not show whole (a note that names were cut short, and the numbered
+  // markers' whole names).
   void draw_name_list(LegendPanel& legend) {
+    if (shared_dots_ > 0 && legend.heading("Dots")) {
+      legend.note(std::to_string(shared_dots_) +
+                  " grasps lie at the same point as another, one dot for each point");
+    }
     if (names_shortened_ == 0 && numbered_names_.empty()) return;
     if (!legend.heading(numbered_names_.empty() ? "Names" : "Names by number")) return;
     if (names_shortened_ > 0) {
@@ -909,6 +936,8 @@ class ChartPainter {
   std::size_t names_shortened_{};
   std::size_t names_overlapping_{};
   std::vector<std::string> numbered_names_{};
+  // Grasps of a crowd at the same point as another (count_shared_dots).
+  std::size_t shared_dots_{};
 };
 
 }  // namespace

@@ -496,6 +496,27 @@ TEST(ChartMarkers, ThreeAtOnePointAreCounted) {
   EXPECT_TRUE(counted);
 }
 
+// A crowd's dots are not spread out, so the legend counts the grasps that share a point
+// with another and are shown by one dot.
+TEST(ChartMarkers, CrowdSaysHowManyGraspsShareADot) {
+  figure::ChartBuilder builder;
+  for (int i = 0; i < 2500; ++i) {
+    const double psi2 = -1.3 + 2.6 * (i % 50) / 49.0;
+    const double psi1 = kPi - 1.2 + 2.4 * (i / 50) / 49.0;
+    builder.add_grasp("", {psi1, psi2, 0.0, -0.5});
+    if (i < 10) builder.add_grasp("", {psi1, psi2, 1.0, -0.5});  // the same point again
+  }
+  const figure::Chart chart = std::move(builder).finish({});
+  ASSERT_EQ(chart.density, figure::MarkerDensity::crowd);
+  const std::string directory = testing::make_scratch_directory("CrowdSaysHowManyGraspsShareADot");
+  const RenderResult pdf = render_chart(chart, {}, ImageFormat::pdf);
+  ASSERT_EQ(pdf.error, "");
+  testing::write_file(directory + "/chart.pdf", pdf.bytes);
+  std::string text;
+  ASSERT_EQ(run_shell("pdftotext -raw " + directory + "/chart.pdf - 2>&1", text), 0) << text;
+  EXPECT_NE(text.find("20 grasps lie at the same point"), std::string::npos) << text;
+}
+
 // Markers lie over the curves at every count: grasps on a curve, few, many or a crowd, keep
 // their colour at their centres, which no curve or curve's halo covers.
 TEST(ChartMarkers, MarkersOnACurveStayVisible) {
