@@ -94,8 +94,9 @@ double distance_to_segment(PagePoint point, const PageSegment& segment) {
   const double t =
       length2 == 0.0
           ? 0.0
-          : std::clamp(((point.x - segment.from.x) * dx + (point.y - segment.from.y) * dy) / length2,
-                       0.0, 1.0);
+          : std::clamp(
+                ((point.x - segment.from.x) * dx + (point.y - segment.from.y) * dy) / length2, 0.0,
+                1.0);
   return std::hypot(segment.from.x + t * dx - point.x, segment.from.y + t * dy - point.y);
 }
 }  // namespace
@@ -491,8 +492,8 @@ MeasuredText measure(Canvas& canvas, const std::string& text) {
 Label label_of(const MeasuredText& measured, const std::string& text, double x, double y,
                const Rgb& colour, double size, bool bold) {
   const Box& b = measured.at_origin;
-  return {text, {x, y}, grown({x + b.x0, y + b.y0, x + b.x1, y + b.y1}, kLabelPadding), colour,
-          size, bold};
+  const Box box{x + b.x0, y + b.y0, x + b.x1, y + b.y1};
+  return {text, {x, y}, grown(box, kLabelPadding), colour, size, bold};
 }
 }  // namespace
 
@@ -534,7 +535,8 @@ namespace {
 // through the point instead would swing a wide box back over the point at the diagonals,
 // onto whatever the point lies on.
 Label label_toward(const MeasuredText& measured, double height, const std::string& text, double x,
-                   double y, double angle, double reach, const Rgb& colour, double size, bool bold) {
+                   double y, double angle, double reach, const Rgb& colour, double size,
+                   bool bold) {
   const double ux = std::cos(angle);
   const double uy = -std::sin(angle);
   const auto side = [](double u) { return std::clamp(u * std::sqrt(2.0), -1.0, 1.0); };

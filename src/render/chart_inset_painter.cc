@@ -104,7 +104,9 @@ class ChartInset {
     }
     // Curves' labels beside their curves, crossing none, so that no curve shows a gap.
     SegmentIndex curves(frame, 16);
-    for (const figure::ChartCurve& curve : chart_.family) curves.add_polyline(on_page(curve.points), 0);
+    for (const figure::ChartCurve& curve : chart_.family) {
+      curves.add_polyline(on_page(curve.points), 0);
+    }
     for (const figure::GraspCurve& curve : chart_.grasp_curves) {
       curves.add_polyline(on_page(curve.curve.points), 0);
     }
@@ -118,7 +120,8 @@ class ChartInset {
           places.insert(places.end(), beside.begin(), beside.end());
         }
       }
-      placement.place_first_free(places, [&](const Label& label) { return !curves.crosses_any(label.box); });
+      placement.place_first_free(
+          places, [&](const Label& label) { return !curves.crosses_any(label.box); });
     }
     for (const figure::ChartMarker& marker : chart_.markers) {
       const PagePoint at = on_page(marker.at);

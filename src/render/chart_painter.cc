@@ -185,7 +185,9 @@ class ChartPainter {
     cairo_restore(cairo_);
 
     layout_.markers = std::move(boxes);
-    for (const Label& label : placement.labels()) layout_.plot_labels.push_back({label.text, label.box});
+    for (const Label& label : placement.labels()) {
+      layout_.plot_labels.push_back({label.text, label.box});
+    }
 
     canvas_.set_colour(kBlack);
     cairo_set_line_width(cairo_, kFrameLineWidth);
@@ -295,7 +297,8 @@ class ChartPainter {
           const auto cell = cells.find({column + dx, row + dy});
           if (cell == cells.end()) continue;
           for (const std::size_t j : cell->second) {
-            if (grouped[j] || std::hypot(points[i].x - points[j].x, points[i].y - points[j].y) >= near) {
+            if (grouped[j] ||
+                std::hypot(points[i].x - points[j].x, points[i].y - points[j].y) >= near) {
               continue;
             }
             grouped[j] = true;
@@ -322,8 +325,9 @@ class ChartPainter {
       } else {
         // Too many to spread out: one of each outcome, and the count says how many.
         for (const Outcome outcome : kLegendOrder) {
-          const auto first = std::find_if(group.members.begin(), group.members.end(),
-                                          [&](std::size_t i) { return chart_.markers[i].outcome == outcome; });
+          const auto first =
+              std::find_if(group.members.begin(), group.members.end(),
+                           [&](std::size_t i) { return chart_.markers[i].outcome == outcome; });
           if (first != group.members.end()) group.shown.push_back(*first);
         }
       }
@@ -392,7 +396,9 @@ class ChartPainter {
         canvas_.trace_marker(outcome_shape(outcome), marker.at.x, marker.at.y, s);
         any = true;
       }
-      if (any) canvas_.paint_marker_path(outcome_shape(outcome), outcome_colour(outcome), s, outline);
+      if (any) {
+        canvas_.paint_marker_path(outcome_shape(outcome), outcome_colour(outcome), s, outline);
+      }
     }
   }
 
@@ -459,9 +465,10 @@ class ChartPainter {
   }
   // A grasp's curve with a ratio of the family is that family curve, drawn twice: one owner.
   std::size_t grasp_curve_owner(std::size_t j) const {
-    const auto same = std::find_if(chart_.family.begin(), chart_.family.end(), [&](const figure::ChartCurve& family) {
-      return family.ratio == chart_.grasp_curves[j].curve.ratio;
-    });
+    const auto same = std::find_if(chart_.family.begin(), chart_.family.end(),
+                                   [&](const figure::ChartCurve& family) {
+                                     return family.ratio == chart_.grasp_curves[j].curve.ratio;
+                                   });
     return same != chart_.family.end() ? static_cast<std::size_t>(same - chart_.family.begin())
                                        : chart_.family.size() + j;
   }
@@ -481,7 +488,9 @@ class ChartPainter {
     canvas_.use_font(kLabelFont);
     const double gap = marker_size() + 4.0;
     std::vector<bool> done(drawn.size(), false);
-    for (std::size_t i = 0; i < drawn.size(); ++i) done[i] = chart_.markers[drawn[i].marker].name.empty();
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+      done[i] = chart_.markers[drawn[i].marker].name.empty();
+    }
     // True if a label at `box`, joined to marker `i` by `leader` if any, hides nothing,
     // reads as that marker's and crosses no leader; the leader, unless `over_markers`,
     // passes over no other marker or label.
@@ -575,8 +584,8 @@ class ChartPainter {
         if (done[i]) continue;
         canvas_.use_font(kLabelFont, true);
         const std::string number = std::to_string(numbered_names_.size() + 1);
-        std::vector<Label> far = canvas_.labels_around(number, drawn[i].at.x, drawn[i].at.y, 0.0,
-                                                       gap, kText);
+        std::vector<Label> far =
+            canvas_.labels_around(number, drawn[i].at.x, drawn[i].at.y, 0.0, gap, kText);
         const std::vector<Label> farther = canvas_.labels_around(
             number, drawn[i].at.x, drawn[i].at.y, 0.0, gap + kFartherNumber, kText);
         far.insert(far.end(), farther.begin(), farther.end());
@@ -601,7 +610,8 @@ class ChartPainter {
 
   // True if marker i's box is the nearest of all markers' to `box`, so the label reads as
   // its own.
-  static bool nearest_marker_is(std::size_t i, const Box& box, const std::vector<DrawnMarker>& drawn) {
+  static bool nearest_marker_is(std::size_t i, const Box& box,
+                                const std::vector<DrawnMarker>& drawn) {
     const auto distance = [&](PagePoint p) {
       const double dx = std::max({box.x0 - p.x, 0.0, p.x - box.x1});
       const double dy = std::max({box.y0 - p.y, 0.0, p.y - box.y1});
@@ -656,11 +666,10 @@ class ChartPainter {
       // Cut between words where the name has them: "grasp 04: wooden…", not "grasp 04: wo…".
       if (kept.empty() || kept.back() == ' ') continue;
       if (has_spaces && name[kept.size()] != ' ') continue;
-      const bool unique = std::none_of(chart_.markers.begin(), chart_.markers.end(),
-                                       [&](const figure::ChartMarker& other) {
-                                         return &other != &chart_.markers[i] &&
-                                                other.name.rfind(kept, 0) == 0;
-                                       });
+      const bool unique = std::none_of(
+          chart_.markers.begin(), chart_.markers.end(), [&](const figure::ChartMarker& other) {
+            return &other != &chart_.markers[i] && other.name.rfind(kept, 0) == 0;
+          });
       if (!unique) break;  // shorter cuts are no more unique
       cuts.push_back(kept + "\u2026");
     }
@@ -706,7 +715,8 @@ class ChartPainter {
     }
     const auto beside_own = [&](const Label& label) {
       if (curves.crosses_any(label.box)) return false;
-      const PagePoint centre{0.5 * (label.box.x0 + label.box.x1), 0.5 * (label.box.y0 + label.box.y1)};
+      const PagePoint centre{0.5 * (label.box.x0 + label.box.x1),
+                             0.5 * (label.box.y0 + label.box.y1)};
       return kOwnCurveMargin * curves.distance_to(centre, owner) <
              curves.distance_to_others(centre, owner);
     };
@@ -909,8 +919,7 @@ class ChartPainter {
     if (names_shortened_ == 0 && numbered_names_.empty()) return;
     if (!legend.heading(numbered_names_.empty() ? "Names" : "Names by number")) return;
     if (names_shortened_ > 0) {
-      legend.note(std::to_string(names_shortened_) +
-                  (names_shortened_ == 1 ? " name" : " names") +
+      legend.note(std::to_string(names_shortened_) + (names_shortened_ == 1 ? " name" : " names") +
                   " cut short (\u2026) to fit beside " +
                   (names_shortened_ == 1 ? "its marker" : "their markers"));
     }

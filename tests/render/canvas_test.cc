@@ -331,7 +331,8 @@ TEST_F(CanvasTest, LabelHaloNeverErasesALineOrAShade) {
 
   for (int x = static_cast<int>(labels[0].box.x0); x <= static_cast<int>(labels[0].box.x1); ++x) {
     const std::uint32_t rgb = pixel(x, 150);
-    const int mean = static_cast<int>(((rgb >> 16) & 0xffU) + ((rgb >> 8) & 0xffU) + (rgb & 0xffU)) / 3;
+    const int mean =
+        static_cast<int>(((rgb >> 16) & 0xffU) + ((rgb >> 8) & 0xffU) + (rgb & 0xffU)) / 3;
     // The line is 0x4a (74) grey: under the halo it stays far darker than a backdrop's
     // white (233 under the old one) would leave it.
     EXPECT_LT(mean, 200) << "the line is erased at x = " << x;
@@ -354,7 +355,7 @@ TEST_F(CanvasTest, LabelHaloNeverErasesALineOrAShade) {
 // A segment crosses a box when any part of it lies inside, even with both ends outside.
 TEST(Segments, CrossBoxesThroughAnyPart) {
   const Box box{10, 10, 20, 20};
-  EXPECT_TRUE(crosses({{0, 0}, {30, 30}}, box));   // through, both ends outside
+  EXPECT_TRUE(crosses({{0, 0}, {30, 30}}, box));    // through, both ends outside
   EXPECT_TRUE(crosses({{15, 15}, {16, 16}}, box));  // wholly inside
   EXPECT_TRUE(crosses({{0, 15}, {12, 15}}, box));   // one end inside
   EXPECT_FALSE(crosses({{0, 25}, {30, 25}}, box));  // passes below

@@ -9,13 +9,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <regex>
 #include <cstdlib>
+#include <regex>
 #include <string>
 
+#include "canvas.h"
 #include "iglic/core/angles.h"
 #include "iglic/core/chart_geometry.h"
-#include "canvas.h"
 #include "render/image_probes.h"
 #include "support/run_binary.h"
 
@@ -267,8 +267,8 @@ figure::Chart long_names_chart() {
     const double psi1 = kPi - 0.95 + 1.9 * static_cast<double>((i * 7) % 20) / 19.0;
     const double ratios[] = {-0.6, 0.3, 1.0};
     char name[96];
-    std::snprintf(name, sizeof name, "grasp %02d: wooden block \"B\" 3 cm, trial %d of the long series",
-                  i + 1, i + 1);
+    std::snprintf(name, sizeof name,
+                  "grasp %02d: wooden block \"B\" 3 cm, trial %d of the long series", i + 1, i + 1);
     builder.add_grasp(name, {psi1, psi2, ratios[i % 3], -0.5});
   }
   figure::ChartOptions options;
@@ -319,14 +319,17 @@ TEST(ChartLabels, NamesAcrossACurveLeaveItVisible) {
 // Where a name is cut short or numbered, the chart says so in its legend, and lists a
 // numbered marker's whole name.
 TEST(ChartLabels, ShortenedOrNumberedNamesAreSaidSo) {
-  const std::string directory = testing::make_scratch_directory("ShortenedOrNumberedNamesAreSaidSo");
+  const std::string directory =
+      testing::make_scratch_directory("ShortenedOrNumberedNamesAreSaidSo");
   const figure::Chart chart = long_names_chart();
   const RenderedImage image = render_image(chart, {});
   bool shortened = false;
   std::vector<std::string> numbers;
   for (const PlacedText& label : image.layout.plot_labels) {
     shortened |= label.text.find("\u2026") != std::string::npos;
-    if (label.text.find_first_not_of("0123456789") == std::string::npos) numbers.push_back(label.text);
+    if (label.text.find_first_not_of("0123456789") == std::string::npos) {
+      numbers.push_back(label.text);
+    }
   }
   ASSERT_TRUE(shortened || !numbers.empty()) << "twenty long names cannot all fit whole";
   const RenderResult pdf = render_chart(chart, {}, ImageFormat::pdf);
@@ -348,8 +351,9 @@ TEST(ChartLabels, ShortenedOrNumberedNamesAreSaidSo) {
 TEST(ChartLabels, NamesThatCannotBeShortenedAreNumbered) {
   figure::ChartBuilder builder;
   for (int i = 0; i < 12; ++i) {
-    builder.add_grasp("the long series of trials with the wooden block, number " + std::to_string(i + 1),
-                      {kPi + 0.1 * (i % 4), -0.2 + 0.1 * (i / 4), 0.0, -0.5});
+    builder.add_grasp(
+        "the long series of trials with the wooden block, number " + std::to_string(i + 1),
+        {kPi + 0.1 * (i % 4), -0.2 + 0.1 * (i / 4), 0.0, -0.5});
   }
   figure::ChartOptions options;
   options.ratios.clear();
@@ -366,13 +370,16 @@ TEST(ChartLabels, NamesThatCannotBeShortenedAreNumbered) {
         EXPECT_FALSE(overlaps(label.box, other.box)) << label.text;
       }
     }
-    for (const Box& marker : image.layout.markers) EXPECT_FALSE(overlaps(label.box, marker)) << label.text;
+    for (const Box& marker : image.layout.markers) {
+      EXPECT_FALSE(overlaps(label.box, marker)) << label.text;
+    }
   }
   ASSERT_FALSE(numbers.empty());
   std::sort(numbers.begin(), numbers.end());
   for (std::size_t i = 0; i < numbers.size(); ++i) EXPECT_EQ(numbers[i], static_cast<int>(i + 1));
 
-  const std::string directory = testing::make_scratch_directory("NamesThatCannotBeShortenedAreNumbered");
+  const std::string directory =
+      testing::make_scratch_directory("NamesThatCannotBeShortenedAreNumbered");
   const RenderResult pdf = render_chart(chart, {}, ImageFormat::pdf);
   ASSERT_EQ(pdf.error, "");
   testing::write_file(directory + "/chart.pdf", pdf.bytes);
@@ -426,14 +433,14 @@ TEST(ChartLabels, ShadingUnderALabelStaysShaded) {
   const PageLayout& layout = image.layout;
   ASSERT_EQ(layout.plot_labels.size(), 1U);
   // Deep in B4, away from the grid: the shade's own brightness.
-  const int shade = brightness(pixel(image, static_cast<int>(layout.x_of(1.0)) + 3,
-                                     static_cast<int>(layout.y_of(1.9)) + 3));
+  const int shade = brightness(
+      pixel(image, static_cast<int>(layout.x_of(1.0)) + 3, static_cast<int>(layout.y_of(1.9)) + 3));
   ASSERT_LT(shade, 240);
   int erased = 0;
   for (int py = static_cast<int>(layout.frame.y0) + 3; py < layout.frame.y1 - 3; ++py) {
     for (int px = static_cast<int>(layout.frame.x0) + 3; px < layout.frame.x1 - 3; ++px) {
-      const double psi2 = kChartPsi2Min + (px + 0.5 - layout.frame.x0) /
-                                              (layout.frame.x1 - layout.frame.x0) * kPi;
+      const double psi2 =
+          kChartPsi2Min + (px + 0.5 - layout.frame.x0) / (layout.frame.x1 - layout.frame.x0) * kPi;
       if (std::abs(psi2) > 1.5) continue;
       if (layout.y_of(notes_curve(psi2, -0.6)) > py - 4) continue;  // not well inside B4
       if (brightness(pixel(image, px, py)) > shade + 8 && darkest_near(image, px, py, 2) > 150) {
@@ -534,14 +541,16 @@ TEST(ChartMarkers, MarkersOnACurveStayVisible) {
     const RenderedImage image = render_image(chart, {});
     int hidden = 0;
     for (int k = 0; k < 20; ++k) {
-      const figure::ChartMarker& marker = chart.markers[static_cast<std::size_t>(k * (count - 1) / 19)];
+      const figure::ChartMarker& marker =
+          chart.markers[static_cast<std::size_t>(k * (count - 1) / 19)];
       const double x = image.layout.x_of(marker.at.psi2);
       const double y = image.layout.y_of(marker.at.psi1);
       // Vermillion: much more red than blue, which neither grey nor white is.
       bool seen = false;
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
-          const std::uint32_t rgb = pixel(image, static_cast<int>(x) + dx, static_cast<int>(y) + dy);
+          const std::uint32_t rgb =
+              pixel(image, static_cast<int>(x) + dx, static_cast<int>(y) + dy);
           seen |= static_cast<int>((rgb >> 16) & 0xffU) - static_cast<int>(rgb & 0xffU) > 120;
         }
       }
