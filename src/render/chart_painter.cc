@@ -108,8 +108,9 @@ class ChartPainter {
   }
 
   // ---- the plot ---------------------------------------------------------------------
-  // A few grasps are drawn over the curves, which step back in light grey; a crowd of
-  // grasps is drawn under them, and the curves stay dark with a white halo to read on it.
+  // Grasps are always drawn over the curves. With a few, the curves step back in light
+  // grey; with many, they stay dark on a white halo beneath the markers, so as to read
+  // among them.
   bool data_on_chart() const {
     return !chart_.markers.empty() && chart_.density == figure::MarkerDensity::few;
   }

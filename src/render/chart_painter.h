@@ -2,8 +2,9 @@
 // The chart's painter: the plot frame with the grid, region B4 shaded, the curves C (15)
 // and the grasps' own, the grasps' markers and the labels that fit, inward ticks with their
 // labels and the axis titles, the title, and beside the plot the legend, so that it never
-// covers data. A few grasps are drawn over the curves, which step back in grey; a crowd is
-// drawn under them, and the curves keep a white halo to read on it.
+// covers data. Grasps are always drawn over the curves, which step back in grey behind a
+// few; behind many they stay dark on a white halo, and over a crowd of dots they are traced
+// again, thinner than a dot.
 
 #include "iglic/figure/chart_figure.h"
 #include "iglic/render/surface.h"
