@@ -465,11 +465,6 @@ void Canvas::draw_marker(Shape shape, double x, double y, double size, const Rgb
 
 // ---- labels -----------------------------------------------------------------------------
 
-namespace {
-// What a label keeps clear around its text.
-constexpr double kLabelPadding = 2.0;
-}  // namespace
-
 Label Canvas::label_at(const std::string& text, double x, double y, const Rgb& colour) {
   return {text, {x, y}, grown(text_box(text, x, y), kLabelPadding), colour, font_size_,
           font_bold_};
@@ -605,22 +600,60 @@ std::vector<Label> Canvas::labels_beside_curve(const std::string& text,
 }
 
 void Canvas::show_labels(std::span<const Label> labels, double halo_width, double halo_alpha) {
-  cairo_save(cairo_);
-  cairo_set_line_join(cairo_, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_line_width(cairo_, halo_width);
+  const bool any_halo =
+      std::any_of(labels.begin(), labels.end(), [](const Label& label) { return label.halo; });
+  if (!any_halo) {
+    // Nothing to lighten.
+  } else if (cairo_surface_get_type(cairo_get_target(cairo_)) == CAIRO_SURFACE_TYPE_IMAGE) {
+    // Pixels: the halos opaque in a group of their own, each its text drawn again a little
+    // off in eight directions (an outline of half the halo's width, at a fraction of the
+    // cost of rasterising the glyphs' stroked outlines), then the group painted translucent
+    // at once, so that where neighbouring glyphs' halos overlap they do not whiten twice.
+    cairo_push_group(cairo_);
+    set_colour(kWhite);
+    const double reach = 0.5 * halo_width;
+    const double diagonal = reach * std::sqrt(0.5);
+    const std::array<PagePoint, 8> offsets{{{reach, 0},
+                                            {-reach, 0},
+                                            {0, reach},
+                                            {0, -reach},
+                                            {diagonal, diagonal},
+                                            {-diagonal, diagonal},
+                                            {diagonal, -diagonal},
+                                            {-diagonal, -diagonal}}};
+    for (const Label& label : labels) {
+      if (!label.halo) continue;
+      use_font(label.size, label.bold);
+      for (const PagePoint& offset : offsets) {
+        cairo_move_to(cairo_, label.baseline.x + offset.x, label.baseline.y + offset.y);
+        cairo_show_text(cairo_, label.text.c_str());
+      }
+    }
+    cairo_pop_group_to_source(cairo_);
+    cairo_paint_with_alpha(cairo_, halo_alpha);
+  } else {
+    // SVG and PDF: each halo one stroked outline of its glyphs, a path rather than more
+    // copies of the text, so that a PDF's text reads once when searched or copied.
+    cairo_save(cairo_);
+    cairo_set_line_join(cairo_, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_line_width(cairo_, halo_width);
+    set_colour(kWhite, halo_alpha);
+    for (const Label& label : labels) {
+      if (!label.halo) continue;
+      use_font(label.size, label.bold);
+      cairo_new_path(cairo_);
+      cairo_move_to(cairo_, label.baseline.x, label.baseline.y);
+      cairo_text_path(cairo_, label.text.c_str());
+      cairo_stroke(cairo_);
+    }
+    cairo_restore(cairo_);
+  }
   for (const Label& label : labels) {
     use_font(label.size, label.bold);
-    cairo_new_path(cairo_);
-    cairo_move_to(cairo_, label.baseline.x, label.baseline.y);
-    cairo_text_path(cairo_, label.text.c_str());
-    set_colour(kWhite, halo_alpha);
-    cairo_stroke(cairo_);
-    // The text itself as text, so that a PDF's names can be searched and copied.
     set_colour(label.colour);
     cairo_move_to(cairo_, label.baseline.x, label.baseline.y);
     cairo_show_text(cairo_, label.text.c_str());
   }
-  cairo_restore(cairo_);
 }
 
 // ---- legend panel -----------------------------------------------------------------------

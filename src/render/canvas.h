@@ -38,6 +38,9 @@ bool contains(const Box& outer, const Box& inner);
 /// `box` grown by `by` on every side (shrunk for a negative `by`).
 Box grown(const Box& box, double by);
 
+/// What a label keeps clear around its text.
+inline constexpr double kLabelPadding = 2.0;
+
 /// A piece of text placed on the page, to be drawn once everything it must keep clear of
 /// has been placed.
 struct Label {
@@ -47,6 +50,9 @@ struct Label {
   Rgb colour{};
   double size{};  ///< Font size.
   bool bold{};
+  /// Drawn over a halo (Canvas::show_labels): for a label that lies across lines or
+  /// markers. A label in the clear needs none.
+  bool halo{true};
 };
 
 /// Labels placed one at a time, each clear of the others, of what was occupied from the
@@ -218,8 +224,8 @@ class Canvas {
   /// and crossing no line leaves the curve whole, with no gap cut for its text.
   std::vector<Label> labels_beside_curve(const std::string& text, std::span<const PagePoint> curve,
                                          PagePoint anchor, double gap, const Rgb& colour);
-  /// The text of `labels`, each in its own font and colour over a thin translucent white
-  /// halo that follows the glyphs' outlines: it keeps a label legible where a line
+  /// The text of `labels`, each in its own font and colour, those that ask for one over a
+  /// thin translucent white halo that follows the glyphs' outlines: it keeps a label legible where a line
   /// crosses it, yet only lightens, never erases, what lies under the text, and leaves the
   /// rest of the label's box (a region's shading, a curve beside it) as it was. Over a
   /// crowd of dots a painter may ask for a halo wider and more opaque.

@@ -176,12 +176,27 @@ class ChartPainter {
       draw_markers(drawn);
     }
     draw_leaders(leaders);
+    // A halo only for the labels that lie across something dark: a curve (but for the
+    // family's light grey behind data, which text reads over as it is), a leader, a marker
+    // (many markers leave some curves' labels no other place), any dot of a crowd.
+    const SegmentIndex dark_curves = data_on_chart() ? curve_index(false) : curves;
+    std::vector<Label> labels = placement.labels();
+    for (Label& label : labels) {
+      // The text itself, without the padding that its own leader ends on.
+      const Box text = grown(label.box, -kLabelPadding);
+      label.halo = chart_.density == figure::MarkerDensity::crowd ||
+                   dark_curves.crosses_any(text) ||
+                   std::any_of(leaders.begin(), leaders.end(),
+                               [&](const PageSegment& leader) { return crosses(leader, text); }) ||
+                   std::any_of(boxes.begin(), boxes.end(),
+                               [&](const Box& marker) { return overlaps(marker, text); });
+    }
     if (chart_.density == figure::MarkerDensity::crowd) {
       // A crowd is a density rather than markers to read one by one: the labels take the
       // wider halo that they need to read on it.
-      canvas_.show_labels(placement.labels(), kCrowdLabelHaloWidth, kCrowdLabelHaloAlpha);
+      canvas_.show_labels(labels, kCrowdLabelHaloWidth, kCrowdLabelHaloAlpha);
     } else {
-      canvas_.show_labels(placement.labels());
+      canvas_.show_labels(labels);
     }
     cairo_restore(cairo_);
 
@@ -454,9 +469,9 @@ class ChartPainter {
   // ---- labels -----------------------------------------------------------------------
   // Every curve on the page, for keeping labels off them: the family's curve i is owner i,
   // the grasps' curve j owner family.size() + j unless it is one of the family's.
-  SegmentIndex curve_index() const {
+  SegmentIndex curve_index(bool with_family = true) const {
     SegmentIndex index(layout_.frame, kCurveIndexCell);
-    for (std::size_t i = 0; i < chart_.family.size(); ++i) {
+    for (std::size_t i = 0; i < chart_.family.size() && with_family; ++i) {
       index.add_polyline(on_page(chart_.family[i].points), i);
     }
     for (std::size_t j = 0; j < chart_.grasp_curves.size(); ++j) {
