@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "iglic/core/angles.h"
@@ -45,9 +46,130 @@ bool LabelPlacement::place_first_free(std::span<const Label> candidates,
   return true;
 }
 
+bool LabelPlacement::place_first_clear_of_labels(
+    std::span<const Label> candidates, const std::function<bool(const Label&)>& acceptable) {
+  const auto clear = [&](const Label& label) {
+    return contains(bounds_, label.box) &&
+           std::none_of(labels_.begin(), labels_.end(),
+                        [&](const Label& placed) { return overlaps(label.box, placed.box); });
+  };
+  const auto chosen = std::find_if(candidates.begin(), candidates.end(), [&](const Label& label) {
+    return clear(label) && (!acceptable || acceptable(label));
+  });
+  if (chosen == candidates.end()) return false;
+  place_regardless(*chosen);
+  return true;
+}
+
 void LabelPlacement::place_regardless(Label label) {
   occupied_.push_back(label.box);
   labels_.push_back(std::move(label));
+}
+
+// ---- segments ---------------------------------------------------------------------------
+
+bool crosses(const PageSegment& segment, const Box& box) {
+  // Liang and Barsky: clip the segment's parameter range to each slab of the box.
+  const double dx = segment.to.x - segment.from.x;
+  const double dy = segment.to.y - segment.from.y;
+  double enter = 0.0;
+  double leave = 1.0;
+  const auto clip = [&](double direction, double start, double low, double high) {
+    if (direction == 0.0) return start >= low && start <= high;
+    double t0 = (low - start) / direction;
+    double t1 = (high - start) / direction;
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+    return enter <= leave;
+  };
+  return clip(dx, segment.from.x, box.x0, box.x1) && clip(dy, segment.from.y, box.y0, box.y1);
+}
+
+namespace {
+double distance_to_segment(PagePoint point, const PageSegment& segment) {
+  const double dx = segment.to.x - segment.from.x;
+  const double dy = segment.to.y - segment.from.y;
+  const double length2 = dx * dx + dy * dy;
+  const double t =
+      length2 == 0.0
+          ? 0.0
+          : std::clamp(
+                ((point.x - segment.from.x) * dx + (point.y - segment.from.y) * dy) / length2, 0.0,
+                1.0);
+  return std::hypot(segment.from.x + t * dx - point.x, segment.from.y + t * dy - point.y);
+}
+}  // namespace
+
+SegmentIndex::SegmentIndex(const Box& bounds, double cell)
+    : bounds_(bounds),
+      cell_(cell),
+      columns_(static_cast<std::size_t>(std::max(1.0, std::ceil((bounds.x1 - bounds.x0) / cell)))),
+      rows_(static_cast<std::size_t>(std::max(1.0, std::ceil((bounds.y1 - bounds.y0) / cell)))),
+      cells_(columns_ * rows_) {}
+
+SegmentIndex::CellRange SegmentIndex::cells_of(const Box& box) const {
+  const auto cell = [&](double at, double origin, std::size_t count) {
+    const double index = std::floor((at - origin) / cell_);
+    return static_cast<std::size_t>(std::clamp(index, 0.0, static_cast<double>(count - 1)));
+  };
+  return {cell(box.x0, bounds_.x0, columns_), cell(box.y0, bounds_.y0, rows_),
+          cell(box.x1, bounds_.x0, columns_), cell(box.y1, bounds_.y0, rows_)};
+}
+
+void SegmentIndex::add(const PageSegment& segment, std::size_t owner) {
+  const std::size_t index = pieces_.size();
+  pieces_.push_back({segment, owner});
+  const Box reach{std::min(segment.from.x, segment.to.x), std::min(segment.from.y, segment.to.y),
+                  std::max(segment.from.x, segment.to.x), std::max(segment.from.y, segment.to.y)};
+  const CellRange range = cells_of(reach);
+  for (std::size_t row = range.row0; row <= range.row1; ++row) {
+    for (std::size_t column = range.column0; column <= range.column1; ++column) {
+      cells_[row * columns_ + column].push_back(index);
+    }
+  }
+}
+
+void SegmentIndex::add_polyline(std::span<const PagePoint> points, std::size_t owner) {
+  for (std::size_t i = 1; i < points.size(); ++i) add({points[i - 1], points[i]}, owner);
+}
+
+bool SegmentIndex::crosses_any(const Box& box, std::size_t except) const {
+  const CellRange range = cells_of(box);
+  for (std::size_t row = range.row0; row <= range.row1; ++row) {
+    for (std::size_t column = range.column0; column <= range.column1; ++column) {
+      for (const std::size_t index : cells_[row * columns_ + column]) {
+        const Piece& piece = pieces_[index];
+        if (piece.owner != except && crosses(piece.segment, box)) return true;
+      }
+    }
+  }
+  return false;
+}
+
+double SegmentIndex::nearest(PagePoint point, std::size_t owner, bool of_owner) const {
+  // Only the cells within kNearby of the point: a label's line is close by, or none is.
+  const Box near{point.x - kNearby, point.y - kNearby, point.x + kNearby, point.y + kNearby};
+  const CellRange range = cells_of(near);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t row = range.row0; row <= range.row1; ++row) {
+    for (std::size_t column = range.column0; column <= range.column1; ++column) {
+      for (const std::size_t index : cells_[row * columns_ + column]) {
+        const Piece& piece = pieces_[index];
+        if ((piece.owner == owner) != of_owner) continue;
+        nearest = std::min(nearest, distance_to_segment(point, piece.segment));
+      }
+    }
+  }
+  return nearest <= kNearby ? nearest : std::numeric_limits<double>::infinity();
+}
+
+double SegmentIndex::distance_to(PagePoint point, std::size_t owner) const {
+  return nearest(point, owner, true);
+}
+
+double SegmentIndex::distance_to_others(PagePoint point, std::size_t owner) const {
+  return nearest(point, owner, false);
 }
 
 // ---- canvas -----------------------------------------------------------------------------
@@ -343,15 +465,32 @@ void Canvas::draw_marker(Shape shape, double x, double y, double size, const Rgb
 
 // ---- labels -----------------------------------------------------------------------------
 
-namespace {
-// What a label keeps clear around its text.
-constexpr double kLabelPadding = 2.0;
-}  // namespace
-
 Label Canvas::label_at(const std::string& text, double x, double y, const Rgb& colour) {
   return {text, {x, y}, grown(text_box(text, x, y), kLabelPadding), colour, font_size_,
           font_bold_};
 }
+
+namespace {
+// A text measured once, for the many places a label of it may go: measuring is most of
+// the cost of placing labels.
+struct MeasuredText {
+  Box at_origin{};  // its text_box with the left end of the baseline at (0, 0)
+  double width{};
+  double centring{};  // what centred_baseline adds to y
+};
+
+MeasuredText measure(Canvas& canvas, const std::string& text) {
+  const cairo_font_extents_t font = canvas.font_extents();
+  return {canvas.text_box(text, 0, 0), canvas.text_width(text), 0.5 * (font.ascent - font.descent)};
+}
+
+Label label_of(const MeasuredText& measured, const std::string& text, double x, double y,
+               const Rgb& colour, double size, bool bold) {
+  const Box& b = measured.at_origin;
+  const Box box{x + b.x0, y + b.y0, x + b.x1, y + b.y1};
+  return {text, {x, y}, grown(box, kLabelPadding), colour, size, bold};
+}
+}  // namespace
 
 Label Canvas::label_centred_on(const std::string& text, double x, double y,
                                const Rgb& colour) {
@@ -360,8 +499,9 @@ Label Canvas::label_centred_on(const std::string& text, double x, double y,
 
 std::vector<Label> Canvas::labels_beside(const std::string& text, double x, double y,
                                          double gap, const Rgb& colour) {
-  const double width = text_width(text);
-  const double middle = centred_baseline(y);
+  const MeasuredText measured = measure(*this, text);
+  const double width = measured.width;
+  const double middle = y + measured.centring;
   // Above, the baseline sits about the label font's descent over the gap, below about its
   // ascent under it; the column's rows are a padded label's height apart.
   std::vector<PagePoint> places{{x + gap, middle},
@@ -377,48 +517,137 @@ std::vector<Label> Canvas::labels_beside(const std::string& text, double x, doub
   }
   std::vector<Label> labels;
   labels.reserve(places.size());
-  for (const PagePoint& place : places) labels.push_back(label_at(text, place.x, place.y, colour));
+  for (const PagePoint& place : places) {
+    labels.push_back(label_of(measured, text, place.x, place.y, colour, font_size_, font_bold_));
+  }
   return labels;
 }
 
+namespace {
+// A label of measured text whose box's nearest point is `reach` from (x, y) in the
+// direction `angle` (radians, counter-clockwise as seen on the page): the box slides along
+// it, to one side past the diagonals and centred straight on. Centring it on a line
+// through the point instead would swing a wide box back over the point at the diagonals,
+// onto whatever the point lies on.
+Label label_toward(const MeasuredText& measured, double height, const std::string& text, double x,
+                   double y, double angle, double reach, const Rgb& colour, double size,
+                   bool bold) {
+  const double ux = std::cos(angle);
+  const double uy = -std::sin(angle);
+  const auto side = [](double u) { return std::clamp(u * std::sqrt(2.0), -1.0, 1.0); };
+  // Centred there, as label_centred_on places it.
+  const double centre_x = x + reach * ux + 0.5 * measured.width * side(ux);
+  const double centre_y = y + reach * uy + 0.5 * height * side(uy);
+  return label_of(measured, text, centre_x - 0.5 * measured.width, centre_y + measured.centring,
+                  colour, size, bold);
+}
+}  // namespace
+
 std::vector<Label> Canvas::labels_around(const std::string& text, double x, double y,
                                          double direction, double gap, const Rgb& colour) {
-  const double width = text_width(text);
+  const MeasuredText measured = measure(*this, text);
   const cairo_font_extents_t font = font_extents();
   const double height = font.ascent + font.descent;
   // Farther out in steps that grow, so that a crowded point still finds room nearby.
   static constexpr std::array<double, kLabelRings> kFarther{0, 10, 24, 42, 66};
   std::vector<Label> labels;
+  labels.reserve(kLabelsPerRing * kLabelRings);
   for (const double farther : kFarther) {
     for (int turn = 0; turn <= 8; ++turn) {
       for (const double sign : {1.0, -1.0}) {
         if ((turn == 0 || turn == 8) && sign < 0) continue;
-        const double angle = direction + sign * turn * kPi / 8;
-        const double ux = std::cos(angle);
-        const double uy = -std::sin(angle);
-        // The box's nearest point `gap + farther` from the point in this direction: the
-        // box slides along it, to one side past the diagonals and centred straight on.
-        // Centring it on a line through the point instead would swing a wide box back over
-        // the point at the diagonals, onto whatever the point lies on.
-        const double reach = gap + farther;
-        const auto side = [](double u) { return std::clamp(u * std::sqrt(2.0), -1.0, 1.0); };
-        labels.push_back(label_centred_on(text, x + reach * ux + 0.5 * width * side(ux),
-                                          y + reach * uy + 0.5 * height * side(uy), colour));
+        labels.push_back(label_toward(measured, height, text, x, y,
+                                      direction + sign * turn * kPi / 8, gap + farther, colour,
+                                      font_size_, font_bold_));
       }
     }
   }
   return labels;
 }
 
-void Canvas::paint_backdrops(std::span<const Label> labels) {
-  for (const Label& label : labels) {
-    set_colour(kWhite, kBackdropAlpha);
-    add_rectangle(label.box);
-    cairo_fill(cairo_);
+std::vector<Label> Canvas::labels_beside_curve(const std::string& text,
+                                               std::span<const PagePoint> curve, PagePoint anchor,
+                                               double gap, const Rgb& colour) {
+  std::vector<Label> labels;
+  if (curve.size() < 2) return labels;
+  // The curve's direction at the anchor, from the samples either side of the nearest.
+  const auto distance2 = [&](PagePoint p) {
+    return (p.x - anchor.x) * (p.x - anchor.x) + (p.y - anchor.y) * (p.y - anchor.y);
+  };
+  const auto nearest = std::min_element(curve.begin(), curve.end(), [&](PagePoint a, PagePoint b) {
+    return distance2(a) < distance2(b);
+  });
+  const auto index = static_cast<std::size_t>(nearest - curve.begin());
+  const PagePoint& before = curve[index == 0 ? 0 : index - 1];
+  const PagePoint& after = curve[std::min(index + 1, curve.size() - 1)];
+  // Across the curve, as an angle counter-clockwise as seen (page y runs down).
+  const double across = std::atan2(after.x - before.x, after.y - before.y);
+  const MeasuredText measured = measure(*this, text);
+  const cairo_font_extents_t font = font_extents();
+  const double height = font.ascent + font.descent;
+  // Straight across on either side, then turned an eighth of pi either way; then the same
+  // 10 farther off, as labels_around's first two rings.
+  for (const double farther : {0.0, 10.0}) {
+    for (const double side : {0.0, kPi}) {
+      for (const double turn : {0.0, kPi / 8, -kPi / 8}) {
+        labels.push_back(label_toward(measured, height, text, anchor.x, anchor.y,
+                                      across + side + turn, gap + farther, colour, font_size_,
+                                      font_bold_));
+      }
+    }
   }
+  return labels;
 }
 
-void Canvas::show_labels(std::span<const Label> labels) {
+void Canvas::show_labels(std::span<const Label> labels, double halo_width, double halo_alpha) {
+  const bool any_halo =
+      std::any_of(labels.begin(), labels.end(), [](const Label& label) { return label.halo; });
+  if (!any_halo) {
+    // Nothing to lighten.
+  } else if (cairo_surface_get_type(cairo_get_target(cairo_)) == CAIRO_SURFACE_TYPE_IMAGE) {
+    // Pixels: the halos opaque in a group of their own, each its text drawn again a little
+    // off in eight directions (an outline of half the halo's width, at a fraction of the
+    // cost of rasterising the glyphs' stroked outlines), then the group painted translucent
+    // at once, so that where neighbouring glyphs' halos overlap they do not whiten twice.
+    cairo_push_group(cairo_);
+    set_colour(kWhite);
+    const double reach = 0.5 * halo_width;
+    const double diagonal = reach * std::sqrt(0.5);
+    const std::array<PagePoint, 8> offsets{{{reach, 0},
+                                            {-reach, 0},
+                                            {0, reach},
+                                            {0, -reach},
+                                            {diagonal, diagonal},
+                                            {-diagonal, diagonal},
+                                            {diagonal, -diagonal},
+                                            {-diagonal, -diagonal}}};
+    for (const Label& label : labels) {
+      if (!label.halo) continue;
+      use_font(label.size, label.bold);
+      for (const PagePoint& offset : offsets) {
+        cairo_move_to(cairo_, label.baseline.x + offset.x, label.baseline.y + offset.y);
+        cairo_show_text(cairo_, label.text.c_str());
+      }
+    }
+    cairo_pop_group_to_source(cairo_);
+    cairo_paint_with_alpha(cairo_, halo_alpha);
+  } else {
+    // SVG and PDF: each halo one stroked outline of its glyphs, a path rather than more
+    // copies of the text, so that a PDF's text reads once when searched or copied.
+    cairo_save(cairo_);
+    cairo_set_line_join(cairo_, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_line_width(cairo_, halo_width);
+    set_colour(kWhite, halo_alpha);
+    for (const Label& label : labels) {
+      if (!label.halo) continue;
+      use_font(label.size, label.bold);
+      cairo_new_path(cairo_);
+      cairo_move_to(cairo_, label.baseline.x, label.baseline.y);
+      cairo_text_path(cairo_, label.text.c_str());
+      cairo_stroke(cairo_);
+    }
+    cairo_restore(cairo_);
+  }
   for (const Label& label : labels) {
     use_font(label.size, label.bold);
     set_colour(label.colour);
@@ -441,6 +670,8 @@ PageLayout paint_scaled(Canvas& canvas, const PageOptions& page, double factor,
   };
   layout.frame = scaled(layout.frame);
   for (Box& box : layout.labels) box = scaled(box);
+  for (PlacedText& text : layout.plot_labels) text.box = scaled(text.box);
+  for (Box& box : layout.markers) box = scaled(box);
   return layout;
 }
 
@@ -502,6 +733,63 @@ void LegendPanel::entry(const std::string& name, const std::string& description,
     canvas_.use_font(kLegendDescriptionFont);
     labels_.push_back(canvas_.show_text(canvas_.fitted(description, text_room), text_left,
                                         line_, 0.0, kQuietText));
+  }
+  line_ += 5;
+}
+
+double LegendPanel::note_height(Canvas& canvas, const std::string& text, double width) {
+  canvas.use_font(kLegendDescriptionFont);
+  return 12.0 * static_cast<double>(canvas.wrapped(text, width).size()) + 3;
+}
+
+double LegendPanel::keyed_entry_height(Canvas& canvas, const std::string& text, double width) {
+  canvas.use_font(kLegendFont);
+  const std::size_t lines = std::min(kKeyedEntryLines, canvas.wrapped(text, width - 24).size());
+  return 13.0 * static_cast<double>(lines) + 4;
+}
+
+void LegendPanel::note(const std::string& text) {
+  const double height = note_height(canvas_, text, width_);
+  canvas_.use_font(kLegendDescriptionFont);
+  const std::vector<std::string> lines = canvas_.wrapped(text, width_);
+  if (!room_for(height) && !(next_column() && room_for(height))) {
+    truncated_ = true;
+    left_out_.push_back(text);
+    return;
+  }
+  shown_.push_back(text);
+  for (const std::string& line : lines) {
+    line_ += 12;
+    labels_.push_back(canvas_.show_text(line, left_, line_, 0.0, kQuietText));
+  }
+  line_ += 3;
+}
+
+void LegendPanel::keyed_entry(const std::string& key, const std::string& text) {
+  const double text_room = width_ - 24;
+  canvas_.use_font(kLegendFont);
+  std::vector<std::string> lines = canvas_.wrapped(text, text_room);
+  if (lines.size() > kKeyedEntryLines) {
+    // The last line kept runs on into the first left off, cut short where it fits.
+    std::string last = lines[kKeyedEntryLines - 1];
+    for (std::size_t i = kKeyedEntryLines; i < lines.size(); ++i) last += " " + lines[i];
+    lines.resize(kKeyedEntryLines);
+    lines.back() = canvas_.fitted(last, text_room);
+  }
+  const double height = keyed_entry_height(canvas_, text, width_);
+  if (!room_for(height) && !(next_column() && room_for(height))) {
+    truncated_ = true;
+    left_out_.push_back(text);
+    return;
+  }
+  shown_.push_back(text);
+  line_ += 12;
+  canvas_.use_font(kLegendFont, true);
+  labels_.push_back(canvas_.show_text(key, left_ + 10, line_, 0.5, kText));
+  canvas_.use_font(kLegendFont);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i > 0) line_ += 13;
+    labels_.push_back(canvas_.show_text(lines[i], left_ + 24, line_, 0.0, kText));
   }
   line_ += 5;
 }

@@ -38,6 +38,9 @@ bool contains(const Box& outer, const Box& inner);
 /// `box` grown by `by` on every side (shrunk for a negative `by`).
 Box grown(const Box& box, double by);
 
+/// What a label keeps clear around its text.
+inline constexpr double kLabelPadding = 2.0;
+
 /// A piece of text placed on the page, to be drawn once everything it must keep clear of
 /// has been placed.
 struct Label {
@@ -47,6 +50,9 @@ struct Label {
   Rgb colour{};
   double size{};  ///< Font size.
   bool bold{};
+  /// Drawn over a halo (Canvas::show_labels): for a label that lies across lines or
+  /// markers. A label in the clear needs none.
+  bool halo{true};
 };
 
 /// Labels placed one at a time, each clear of the others, of what was occupied from the
@@ -61,6 +67,11 @@ class LabelPlacement {
   /// accepts. Returns false, placing nothing, if there is none.
   bool place_first_free(std::span<const Label> candidates,
                         const std::function<bool(const Label&)>& acceptable = {});
+  /// Places the first of `candidates` that lies within the bounds, overlaps no label placed
+  /// so far and that `acceptable` accepts, whatever it covers of what was occupied from the
+  /// start: for a label that matters more than what it would cover. False if there is none.
+  bool place_first_clear_of_labels(std::span<const Label> candidates,
+                                   const std::function<bool(const Label&)>& acceptable = {});
   /// Places `label` where it is, free or not: for a label that must be shown somewhere.
   void place_regardless(Label label);
 
@@ -71,6 +82,56 @@ class LabelPlacement {
   Box bounds_;
   std::vector<Box> occupied_;
   std::vector<Label> labels_;
+};
+
+/// A straight line on the page, from `from` to `to`.
+struct PageSegment {
+  PagePoint from{};
+  PagePoint to{};
+};
+
+/// True if the segment passes through `box` (touching its edge counts).
+bool crosses(const PageSegment& segment, const Box& box);
+
+/// Polylines on the page (curves, leader lines) bucketed on a grid, so that whether a box
+/// crosses any of them is answered from the few pieces near it.
+class SegmentIndex {
+ public:
+  /// An empty index over `bounds`, in square cells of `cell` page units.
+  SegmentIndex(const Box& bounds, double cell);
+  /// Adds the pieces of the polyline through `points`, all belonging to `owner`.
+  void add_polyline(std::span<const PagePoint> points, std::size_t owner);
+  /// Adds one segment belonging to `owner`.
+  void add(const PageSegment& segment, std::size_t owner);
+  /// True if a segment of an owner other than `except` crosses `box`.
+  bool crosses_any(const Box& box, std::size_t except = kNoOwner) const;
+  /// The distance from `point` to the nearest segment of `owner`, or to the nearest of any
+  /// other owner: for telling which line a label sits beside. Infinite when there is none
+  /// within kNearby.
+  double distance_to(PagePoint point, std::size_t owner) const;
+  double distance_to_others(PagePoint point, std::size_t owner) const;
+
+  static constexpr std::size_t kNoOwner = static_cast<std::size_t>(-1);
+  static constexpr double kNearby = 80;
+
+ private:
+  struct Piece {
+    PageSegment segment{};
+    std::size_t owner{};
+  };
+  // The range of cells a box covers, clamped to the grid.
+  struct CellRange {
+    std::size_t column0{}, row0{}, column1{}, row1{};
+  };
+  CellRange cells_of(const Box& box) const;
+  double nearest(PagePoint point, std::size_t owner, bool of_owner) const;
+
+  Box bounds_;
+  double cell_;
+  std::size_t columns_;
+  std::size_t rows_;
+  std::vector<Piece> pieces_;
+  std::vector<std::vector<std::size_t>> cells_;  // indices into pieces_
 };
 
 /// A thin layer over a cairo_t, which it does not own.
@@ -157,10 +218,19 @@ class Canvas {
   /// the same farther out, kLabelRings rings in all.
   std::vector<Label> labels_around(const std::string& text, double x, double y,
                                    double direction, double gap, const Rgb& colour);
-  /// The white backdrops of `labels`, which keep them legible over lines.
-  void paint_backdrops(std::span<const Label> labels);
-  /// The text of `labels`, each in its own font and colour.
-  void show_labels(std::span<const Label> labels);
+  /// Places for a label of `text` just beside the polyline `curve` at `anchor` (a point on
+  /// it), best first: its box `gap` off the curve straight across it on either side, then
+  /// turned a little either way, then the same farther off. A label placed at one of these
+  /// and crossing no line leaves the curve whole, with no gap cut for its text.
+  std::vector<Label> labels_beside_curve(const std::string& text, std::span<const PagePoint> curve,
+                                         PagePoint anchor, double gap, const Rgb& colour);
+  /// The text of `labels`, each in its own font and colour, those that ask for one over a
+  /// thin translucent white halo that follows the glyphs' outlines: it keeps a label legible where a line
+  /// crosses it, yet only lightens, never erases, what lies under the text, and leaves the
+  /// rest of the label's box (a region's shading, a curve beside it) as it was. Over a
+  /// crowd of dots a painter may ask for a halo wider and more opaque.
+  void show_labels(std::span<const Label> labels, double halo_width = kLabelHaloWidth,
+                   double halo_alpha = kLabelHaloAlpha);
 
  private:
   // Strokes the shaft that `trace_shaft` traces and fills the head from `base` to `tip`, each
@@ -205,6 +275,17 @@ class LegendPanel {
   /// An entry: `symbol` at the left, then `name` and, below it, a quieter `description`
   /// unless that is empty. Left out, for the closing note, if it has no room.
   void entry(const std::string& name, const std::string& description, const Symbol& symbol = {});
+  /// A quiet note across the column, wrapped onto as many lines as it needs; left out, for
+  /// the closing note, if it has no room.
+  void note(const std::string& text);
+  /// An entry keyed by a short `key` (a number on the figure) in the symbol's column, its
+  /// `text` wrapped onto at most kKeyedEntryLines lines, the last cut short if need be.
+  void keyed_entry(const std::string& key, const std::string& text);
+  static constexpr std::size_t kKeyedEntryLines = 3;
+  /// The height that note(text) and keyed_entry(key, text) take in a column `width` wide.
+  static double note_height(Canvas& canvas, const std::string& text, double width);
+  static double keyed_entry_height(Canvas& canvas, const std::string& text, double width);
+
   /// Ends the panel: says "(more than fits here)" if an entry was left out and the note has
   /// room, and adds the whole panel's box to the labels, since its symbols are drawn too.
   void finish();

@@ -3,8 +3,9 @@
 #include <cairo.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -17,67 +18,53 @@
 namespace iglic::render {
 namespace {
 
-// The point of `box` nearest to `point`.
-PagePoint nearest_point(const Box& box, PagePoint point) {
-  return {std::clamp(point.x, box.x0, box.x1), std::clamp(point.y, box.y0, box.y1)};
-}
-
-// True if the segments ab and cd cross or touch.
-bool segments_cross(PagePoint a, PagePoint b, PagePoint c, PagePoint d) {
-  const auto side = [](PagePoint p, PagePoint q, PagePoint r) {
-    const double cross = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
-    return (cross > 0) - (cross < 0);
-  };
-  const int abc = side(a, b, c);
-  const int abd = side(a, b, d);
-  const int cda = side(c, d, a);
-  const int cdb = side(c, d, b);
-  if (abc * abd > 0 || cda * cdb > 0) return false;
-  if (abc == 0 && abd == 0) {  // on one line: do they overlap?
-    return std::max(std::min(a.x, b.x), std::min(c.x, d.x)) <=
-               std::min(std::max(a.x, b.x), std::max(c.x, d.x)) &&
-           std::max(std::min(a.y, b.y), std::min(c.y, d.y)) <=
-               std::min(std::max(a.y, b.y), std::max(c.y, d.y));
-  }
-  return true;
-}
-
-// True if the segment from `a` to `b` meets `box` (Liang and Barsky's clipping).
-bool segment_meets_box(PagePoint a, PagePoint b, const Box& box) {
-  double enter = 0;
-  double leave = 1;
-  const double dx = b.x - a.x;
-  const double dy = b.y - a.y;
-  const std::array<std::array<double, 2>, 4> sides{{{-dx, a.x - box.x0},
-                                                    {dx, box.x1 - a.x},
-                                                    {-dy, a.y - box.y0},
-                                                    {dy, box.y1 - a.y}}};
-  for (const auto& [p, q] : sides) {
-    if (p == 0) {
-      if (q < 0) return false;  // parallel to this side and outside it
-      continue;
-    }
-    const double t = q / p;
-    if (p < 0) {
-      enter = std::max(enter, t);
-    } else {
-      leave = std::min(leave, t);
-    }
-    if (enter > leave) return false;
-  }
-  return true;
-}
+// Markers closer than this share of their size to one another would hide each other: they
+// are spread out on a ring, as many as kMostOnARing; a larger group shows one marker of each
+// outcome and its count.
+constexpr double kCoincidentShare = 1.0;
+constexpr std::size_t kMostOnARing = 8;
+// The ring of a group of markers and the dot at the point they share.
+constexpr double kCoincidentRingWidth = 0.7;
+constexpr double kCoincidentDotRadius = 1.3;
+// A name placed away from its marker is joined to it by a leader line at most this long,
+// so that it still reads as that marker's.
+constexpr double kLongestLeader = 48;
+constexpr double kLeaderLineWidth = 0.8;
+// A marker's number, the last resort, may go farther off, on a leader up to this long.
+constexpr double kFartherNumber = 70;
+constexpr double kLongestFarLeader = 150;
+// A name is cut short to no fewer characters than this, and only where what is kept still
+// tells it apart from every other name; beyond that it becomes a number.
+constexpr std::size_t kShortestName = 8;
+// A curve's label sits this far beside the curve, off it, so that no label cuts a gap in
+// its own curve.
+constexpr double kCurveLabelGap = 2.0;
+// A curve's label is this many times nearer its own curve than any other, so that it cannot
+// be read as another's.
+constexpr double kOwnCurveMargin = 1.6;
+// The cells in which curves are indexed for keeping labels off them.
+constexpr double kCurveIndexCell = 24;
+constexpr double kQuarterPi = 0.25 * kPi;
+// The curves traced again over a crowd of dots: well under a dot's width (2.3).
+constexpr double kCrowdCurveTraceWidth = 0.7;
+// The halo of a label over a crowd of dots.
+constexpr double kCrowdLabelHaloWidth = 4.0;
+constexpr double kCrowdLabelHaloAlpha = 0.9;
 
 /// A legend's entry and section, as data, so that the page's layout can measure the
 /// legend before drawing it.
 struct LegendItem {
+  /// An entry with a symbol; a quiet note across the column (its text the name); an entry
+  /// keyed by a number on the chart (the name), its text the description.
+  enum class Kind { entry, note, keyed };
   std::string name{};
   std::string description{};
   LegendPanel::Symbol symbol{};
   /// What a column too narrow for the description says instead (often nothing).
   std::string short_description{};
+  Kind kind{Kind::entry};
   const std::string& description_for(bool described) const {
-    return described ? description : short_description;
+    return described || kind == Kind::keyed ? description : short_description;
   }
 };
 struct LegendSection {
@@ -99,8 +86,11 @@ class ChartPainter {
     lay_out_page();
     // The legend names the curves that find no label, so the page is laid out again with
     // them in it; the labels are placed once more on the final frame when drawn.
-    place_labels();
-    if (!unlabelled_curves_.empty()) lay_out_page();
+    plan_plot();
+    if (!unlabelled_curves_.empty() || names_shortened_ > 0 || !numbered_names_.empty() ||
+        shared_dots_ > 0) {
+      lay_out_page();
+    }
   }
 
   PageLayout draw() {
@@ -108,8 +98,8 @@ class ChartPainter {
     draw_plot_area();
     draw_axes();
     draw_title();
-    // The plot area may have left curves unlabelled, for the legend to name.
-    if (!unlabelled_curves_.empty()) legend_ = legend_sections();
+    // The plot, planned again on the final frame, may note other things for the legend.
+    legend_ = legend_sections();
     if (has_panel_) draw_panel();
     if (report_) {
       report_->title_lines = title_lines_;
@@ -212,24 +202,34 @@ class ChartPainter {
   }
 
   // The height of the legend below the plot, `per_row` sections to a row.
-  double below_legend_height(std::size_t per_row) const {
-    const bool described = (page_.width - 16) / static_cast<double>(per_row) >=
-                           kNarrowestDescribedLegend;
+  double below_legend_height(std::size_t per_row) {
+    const double column = (page_.width - 16) / static_cast<double>(per_row) - kLegendColumnSpacing;
     double total = 0;
     for (std::size_t first = 0; first < legend_.size(); first += per_row) {
       double row = 0;
       for (std::size_t i = first; i < std::min(legend_.size(), first + per_row); ++i) {
-        row = std::max(row, section_height(legend_[i], described));
+        row = std::max(row, section_height(legend_[i], column));
       }
       total += row + 2 * LegendPanel::kPadding;
     }
     return total;
   }
-  static double section_height(const LegendSection& section, bool described) {
+  double section_height(const LegendSection& section, double width) {
+    const bool described = width >= kNarrowestDescribedLegend;
     double height = LegendPanel::kHeadingHeight;
     for (const LegendItem& item : section.items) {
-      height += item.description_for(described).empty() ? LegendPanel::kEntryHeight
-                                                         : LegendPanel::kDescribedEntryHeight;
+      switch (item.kind) {
+        case LegendItem::Kind::note:
+          height += LegendPanel::note_height(canvas_, item.name, width);
+          break;
+        case LegendItem::Kind::keyed:
+          height += LegendPanel::keyed_entry_height(canvas_, item.description, width);
+          break;
+        case LegendItem::Kind::entry:
+          height += item.description_for(described).empty() ? LegendPanel::kEntryHeight
+                                                             : LegendPanel::kDescribedEntryHeight;
+          break;
+      }
     }
     return height;
   }
@@ -253,8 +253,9 @@ class ChartPainter {
   }
 
   // ---- the plot ---------------------------------------------------------------------
-  // A few grasps are drawn over the curves, which step back in light grey; a crowd of
-  // grasps is drawn under them, and the curves stay dark with a white halo to read on it.
+  // Grasps are always drawn over the curves. With a few, the curves step back in light
+  // grey; with many, they stay dark on a white halo beneath the markers, so as to read
+  // among them.
   bool data_on_chart() const {
     return !chart_.markers.empty() && chart_.density == figure::MarkerDensity::few;
   }
@@ -293,7 +294,62 @@ class ChartPainter {
       cairo_fill(cairo_);
     }
     draw_grid();
-    if (crowded()) draw_markers();
+    draw_curves();
+
+    PlotPlan plan = plan_plot();
+    const std::vector<MarkerGroup>& groups = plan.groups;
+    const std::vector<Box>& boxes = plan.boxes;
+    const std::vector<PageSegment>& leaders = plan.leaders;
+    const SegmentIndex& curves = plan.curves;
+    const LabelPlacement& placement = plan.placement;
+
+    draw_rings(groups);
+    if (chart_.density == figure::MarkerDensity::crowd) {
+      draw_dots();
+      draw_curve_traces();
+    } else {
+      draw_markers(plan.drawn);
+    }
+    draw_leaders(leaders);
+    // A halo only for the labels that lie across something dark: a curve (but for the
+    // family's light grey behind data, which text reads over as it is), a leader, a marker
+    // (many markers leave some curves' labels no other place), any dot of a crowd.
+    const SegmentIndex dark_curves = data_on_chart() ? curve_index(false) : curves;
+    std::vector<Label> labels = placement.labels();
+    for (Label& label : labels) {
+      // The text itself, without the padding that its own leader ends on.
+      const Box text = grown(label.box, -kLabelPadding);
+      label.halo = chart_.density == figure::MarkerDensity::crowd ||
+                   dark_curves.crosses_any(text) ||
+                   std::any_of(leaders.begin(), leaders.end(),
+                               [&](const PageSegment& leader) { return crosses(leader, text); }) ||
+                   std::any_of(boxes.begin(), boxes.end(),
+                               [&](const Box& marker) { return overlaps(marker, text); });
+    }
+    if (chart_.density == figure::MarkerDensity::crowd) {
+      // A crowd is a density rather than markers to read one by one: the labels take the
+      // wider halo that they need to read on it.
+      canvas_.show_labels(labels, kCrowdLabelHaloWidth, kCrowdLabelHaloAlpha);
+    } else {
+      canvas_.show_labels(labels);
+    }
+    cairo_restore(cairo_);
+
+    layout_.markers = boxes;
+    for (const Label& label : placement.labels()) {
+      layout_.plot_labels.push_back({label.text, label.box});
+    }
+
+    canvas_.set_colour(kBlack);
+    cairo_set_line_width(cairo_, kFrameLineWidth);
+    canvas_.add_rectangle(layout_.frame);
+    cairo_stroke(cairo_);
+  }
+
+  // The family, then the grasps' own curves dashed. Over a crowd of markers a curve gets a
+  // white halo: the markers are drawn after it, so the halo lightens only the background
+  // and the grid where the crowd is thin, and erases no marker.
+  void draw_curves() {
     cairo_set_line_join(cairo_, CAIRO_LINE_JOIN_ROUND);
     for (const figure::ChartCurve& curve : chart_.family) {
       canvas_.trace_polyline(on_page(curve.points));
@@ -324,18 +380,6 @@ class ChartPainter {
       cairo_stroke(cairo_);
     }
     canvas_.set_dashes({});
-
-    const LabelPlacement placement = place_labels();
-    canvas_.paint_backdrops(placement.labels());
-    draw_curve_leaders();
-    if (!crowded()) draw_markers();
-    canvas_.show_labels(placement.labels());
-    cairo_restore(cairo_);
-
-    canvas_.set_colour(kBlack);
-    cairo_set_line_width(cairo_, kFrameLineWidth);
-    canvas_.add_rectangle(layout_.frame);
-    cairo_stroke(cairo_);
   }
 
   void draw_grid() {
@@ -352,18 +396,197 @@ class ChartPainter {
     cairo_stroke(cairo_);
   }
 
-  void draw_markers() {
+  // ---- markers ----------------------------------------------------------------------
+  // A marker where it is drawn: at its grasp's point, or spread out on its group's ring.
+  struct DrawnMarker {
+    PagePoint at{};
+    Outcome outcome{Outcome::jam};
+    std::size_t marker{};  // index into chart_.markers
+  };
+  // Markers whose points (nearly) coincide, so that drawn as they are one would hide the
+  // others: their centre, the ring they are spread out on (0 for a marker on its own), and
+  // which of them it shows.
+  struct MarkerGroup {
+    PagePoint centre{};
+    double ring{};
+    std::vector<std::size_t> members{};  // indices into chart_.markers, in input order
+    std::vector<std::size_t> shown{};    // those drawn on the ring
+  };
+
+  // Where everything in the plot goes before anything is drawn: markers that coincide
+  // spread out on a ring, so that each shows; names first, since they matter most; then the
+  // counts of markers that coincide, then the curves' labels where they fit. What could not
+  // be shown as it is (names shortened or numbered, curves without a label, dots shared) is
+  // noted for the legend, which is why the page's layout plans the plot too.
+  struct PlotPlan {
+    std::vector<MarkerGroup> groups;
+    std::vector<DrawnMarker> drawn;
+    std::vector<Box> boxes;
+    SegmentIndex curves;
+    LabelPlacement placement;
+    std::vector<PageSegment> leaders;
+  };
+  PlotPlan plan_plot() {
+    names_beside_ = names_led_ = names_shortened_ = names_overlapping_ = shared_dots_ = 0;
+    numbered_names_.clear();
+    unlabelled_curves_.clear();
+    std::vector<MarkerGroup> groups = grouped_markers();
+    std::vector<DrawnMarker> drawn = spread_out(groups);
+    std::vector<Box> boxes;
+    boxes.reserve(drawn.size());
+    for (const DrawnMarker& marker : drawn) boxes.push_back(marker_box(marker.at));
+    PlotPlan plan{std::move(groups), std::move(drawn), boxes, curve_index(),
+                  LabelPlacement(grown(layout_.frame, -2.0), boxes), {}};
+    place_marker_labels(plan.placement, plan.drawn, plan.boxes, plan.curves, plan.leaders);
+    place_count_labels(plan.placement, plan.groups, plan.curves);
+    place_curve_labels(plan.placement, plan.curves);
+    if (chart_.density == figure::MarkerDensity::crowd) count_shared_dots();
+    return plan;
+  }
+
+  Box marker_box(PagePoint at) const {
+    const double s = 1.3 * marker_size();
+    return {at.x - s, at.y - s, at.x + s, at.y + s};
+  }
+
+  // Groups of markers closer than a marker's size to the first of them, found on a grid of
+  // cells that size. A crowd of dots is a density, not markers to count: it is not grouped.
+  std::vector<MarkerGroup> grouped_markers() const {
+    std::vector<MarkerGroup> groups;
+    if (chart_.density == figure::MarkerDensity::crowd) return groups;
+    const std::size_t count = chart_.markers.size();
+    const double near = kCoincidentShare * marker_size();
+    std::vector<PagePoint> points(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      points[i] = {x(chart_.markers[i].at.psi2), y(chart_.markers[i].at.psi1)};
+    }
+    const auto cell_of = [&](PagePoint p) {
+      return std::pair<long, long>{std::lround(std::floor((p.x - layout_.frame.x0) / near)),
+                                   std::lround(std::floor((p.y - layout_.frame.y0) / near))};
+    };
+    std::map<std::pair<long, long>, std::vector<std::size_t>> cells;
+    for (std::size_t i = 0; i < count; ++i) cells[cell_of(points[i])].push_back(i);
+    // In input order, each marker not yet in a group starts one, which takes in the others
+    // near it; never the markers near those, or a line of markers each close to the next
+    // would become one group.
+    std::vector<bool> grouped(count, false);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (grouped[i]) continue;
+      MarkerGroup group;
+      const auto [column, row] = cell_of(points[i]);
+      for (long dy = -1; dy <= 1; ++dy) {
+        for (long dx = -1; dx <= 1; ++dx) {
+          const auto cell = cells.find({column + dx, row + dy});
+          if (cell == cells.end()) continue;
+          for (const std::size_t j : cell->second) {
+            if (grouped[j] ||
+                std::hypot(points[i].x - points[j].x, points[i].y - points[j].y) >= near) {
+              continue;
+            }
+            grouped[j] = true;
+            group.members.push_back(j);
+          }
+        }
+      }
+      std::sort(group.members.begin(), group.members.end());
+      groups.push_back(std::move(group));
+    }
+    const double s = marker_size();
+    for (MarkerGroup& group : groups) {
+      for (const std::size_t i : group.members) {
+        group.centre.x += points[i].x / static_cast<double>(group.members.size());
+        group.centre.y += points[i].y / static_cast<double>(group.members.size());
+      }
+      if (group.members.size() == 1) {
+        group.centre = points[group.members.front()];
+        group.shown = group.members;
+        continue;
+      }
+      if (group.members.size() <= kMostOnARing) {
+        group.shown = group.members;
+      } else {
+        // Too many to spread out: one of each outcome, and the count says how many.
+        for (const Outcome outcome : kLegendOrder) {
+          const auto first =
+              std::find_if(group.members.begin(), group.members.end(),
+                           [&](std::size_t i) { return chart_.markers[i].outcome == outcome; });
+          if (first != group.members.end()) group.shown.push_back(*first);
+        }
+      }
+      // Round the ring, markers a little more than their width apart.
+      const double around = 2.5 * s * static_cast<double>(group.shown.size());
+      group.ring = std::max(1.5 * s, around / kTwoPi);
+    }
+    return groups;
+  }
+
+  // The markers as drawn: a group's on its ring, the first at the top, clockwise.
+  std::vector<DrawnMarker> spread_out(const std::vector<MarkerGroup>& groups) const {
+    std::vector<DrawnMarker> drawn;
+    for (const MarkerGroup& group : groups) {
+      const std::size_t count = group.shown.size();
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t i = group.shown[k];
+        PagePoint at = group.centre;
+        if (group.ring > 0) {
+          const double angle = kTwoPi * static_cast<double>(k) / static_cast<double>(count);
+          at = {group.centre.x + group.ring * std::sin(angle),
+                group.centre.y - group.ring * std::cos(angle)};
+        }
+        drawn.push_back({at, chart_.markers[i].outcome, i});
+      }
+    }
+    // In input order, so that a later grasp lies on top as before.
+    std::sort(drawn.begin(), drawn.end(),
+              [](const DrawnMarker& a, const DrawnMarker& b) { return a.marker < b.marker; });
+    return drawn;
+  }
+
+  // A group's ring, thin and quiet, with a dot at the point its markers share; among many
+  // small markers, where rings would be clutter, the markers side by side say it alone.
+  void draw_rings(const std::vector<MarkerGroup>& groups) {
+    if (chart_.density != figure::MarkerDensity::few) return;
+    cairo_set_line_width(cairo_, kCoincidentRingWidth);
+    for (const MarkerGroup& group : groups) {
+      if (group.ring == 0) continue;
+      canvas_.set_colour(kQuietText);
+      cairo_new_path(cairo_);
+      cairo_arc(cairo_, group.centre.x, group.centre.y, group.ring, 0.0, kTwoPi);
+      cairo_stroke(cairo_);
+      cairo_arc(cairo_, group.centre.x, group.centre.y, kCoincidentDotRadius, 0.0, kTwoPi);
+      cairo_fill(cairo_);
+    }
+  }
+
+  void draw_markers(const std::vector<DrawnMarker>& drawn) {
     const double s = marker_size();
     const double outline = outline_width(chart_.density);
     if (chart_.density == figure::MarkerDensity::few) {
       // Each on its own, in input order, so that a later grasp lies on top.
-      for (const figure::ChartMarker& marker : chart_.markers) {
-        canvas_.draw_marker(outcome_shape(marker.outcome), x(marker.at.psi2), y(marker.at.psi1),
-                            s, outcome_colour(marker.outcome), outline);
+      for (const DrawnMarker& marker : drawn) {
+        canvas_.draw_marker(outcome_shape(marker.outcome), marker.at.x, marker.at.y, s,
+                            outcome_colour(marker.outcome), outline);
       }
       return;
     }
     // Many: one path per outcome, in the legend's order, which is much faster to draw.
+    for (const Outcome outcome : kLegendOrder) {
+      cairo_new_path(cairo_);
+      bool any = false;
+      for (const DrawnMarker& marker : drawn) {
+        if (marker.outcome != outcome) continue;
+        canvas_.trace_marker(outcome_shape(outcome), marker.at.x, marker.at.y, s);
+        any = true;
+      }
+      if (any) {
+        canvas_.paint_marker_path(outcome_shape(outcome), outcome_colour(outcome), s, outline);
+      }
+    }
+  }
+
+  // A crowd: dots straight from the chart, one path per outcome, with nothing in between.
+  void draw_dots() {
+    const double s = marker_size();
     for (const Outcome outcome : kLegendOrder) {
       cairo_new_path(cairo_);
       bool any = false;
@@ -372,160 +595,356 @@ class ChartPainter {
         canvas_.trace_marker(outcome_shape(outcome), x(marker.at.psi2), y(marker.at.psi1), s);
         any = true;
       }
-      if (any) {
-        canvas_.paint_marker_path(outcome_shape(outcome), outcome_colour(outcome), s, outline);
-      }
+      if (any) canvas_.paint_marker_path(outcome_shape(outcome), outcome_colour(outcome), s, 0.0);
     }
   }
-  std::vector<Box> marker_boxes() const {
-    std::vector<Box> boxes;
-    if (chart_.density != figure::MarkerDensity::few) return boxes;  // too many to keep clear of
-    const double s = 1.3 * marker_size();
-    for (const figure::ChartMarker& marker : chart_.markers) {
-      const double cx = x(marker.at.psi2);
-      const double cy = y(marker.at.psi1);
-      boxes.push_back({cx - s, cy - s, cx + s, cy + s});
+
+  // A crowd's dots are not spread out: count the grasps at exactly the same point as
+  // another, which their one dot hides, for the legend to say so.
+  void count_shared_dots() {
+    std::vector<ChartPoint> points;
+    points.reserve(chart_.markers.size());
+    for (const figure::ChartMarker& marker : chart_.markers) points.push_back(marker.at);
+    const auto before = [](const ChartPoint& a, const ChartPoint& b) {
+      return a.psi2 < b.psi2 || (a.psi2 == b.psi2 && a.psi1 < b.psi1);
+    };
+    const auto same = [](const ChartPoint& a, const ChartPoint& b) {
+      return a.psi2 == b.psi2 && a.psi1 == b.psi1;
+    };
+    std::sort(points.begin(), points.end(), before);
+    for (std::size_t i = 0; i < points.size();) {
+      std::size_t j = i + 1;
+      while (j < points.size() && same(points[i], points[j])) ++j;
+      if (j - i > 1) shared_dots_ += j - i;
+      i = j;
     }
-    return boxes;
   }
 
-  // Names first, since they matter most; then the curves' labels where they fit. Notes
-  // which curves got none, for the legend.
-  LabelPlacement place_labels() {
-    curve_leaders_.clear();
-    unlabelled_curves_.clear();
-    LabelPlacement placement(grown(layout_.frame, -2.0), marker_boxes());
-    place_marker_labels(placement);
-    place_curve_labels(placement);
-    return placement;
+  // Over a crowd of dots, which would hide the curves beneath them, each curve again as a
+  // thin line without a halo: narrower than a dot, so that a dot on a curve still shows on
+  // both sides of it, and the family still reads through the crowd.
+  void draw_curve_traces() {
+    cairo_set_line_width(cairo_, kCrowdCurveTraceWidth);
+    for (const figure::ChartCurve& curve : chart_.family) {
+      canvas_.trace_polyline(on_page(curve.points));
+      canvas_.set_colour(family_colour(curve.ratio));
+      cairo_stroke(cairo_);
+    }
   }
 
-  void place_marker_labels(LabelPlacement& placement) {
+  // ---- labels -----------------------------------------------------------------------
+  // Every curve on the page, for keeping labels off them: the family's curve i is owner i,
+  // the grasps' curve j owner family.size() + j unless it is one of the family's.
+  SegmentIndex curve_index(bool with_family = true) const {
+    SegmentIndex index(layout_.frame, kCurveIndexCell);
+    for (std::size_t i = 0; i < chart_.family.size() && with_family; ++i) {
+      index.add_polyline(on_page(chart_.family[i].points), i);
+    }
+    for (std::size_t j = 0; j < chart_.grasp_curves.size(); ++j) {
+      index.add_polyline(on_page(chart_.grasp_curves[j].curve.points), grasp_curve_owner(j));
+    }
+    return index;
+  }
+  // A grasp's curve with a ratio of the family is that family curve, drawn twice: one owner.
+  std::size_t grasp_curve_owner(std::size_t j) const {
+    const auto same = std::find_if(chart_.family.begin(), chart_.family.end(),
+                                   [&](const figure::ChartCurve& family) {
+                                     return family.ratio == chart_.grasp_curves[j].curve.ratio;
+                                   });
+    return same != chart_.family.end() ? static_cast<std::size_t>(same - chart_.family.begin())
+                                       : chart_.family.size() + j;
+  }
+
+  // How a name was shown, from the most readable way to the least: whole beside its
+  // marker, whole a little away with a leader line, cut short with an ellipsis, or as a
+  // number that the legend lists with the whole name.
+  enum class NameShown { beside, led, shortened, numbered };
+
+  // Places a name, or its shortened form or number, for each marker that has one, trying
+  // each way of showing names for every marker before the next way, so that no marker's
+  // second best takes another's best.
+  void place_marker_labels(LabelPlacement& placement, const std::vector<DrawnMarker>& drawn,
+                           const std::vector<Box>& boxes, const SegmentIndex& curves,
+                           std::vector<PageSegment>& leaders) {
     if (!chart_.labelled_markers) return;
     canvas_.use_font(kLabelFont);
     const double gap = marker_size() + 4.0;
-    for (const figure::ChartMarker& marker : chart_.markers) {
-      const std::vector<Label> places =
-          canvas_.labels_beside(marker.name, x(marker.at.psi2), y(marker.at.psi1), gap, kText);
-      if (placement.place_first_free(places)) continue;
-      // Nowhere is free: take the first place inside the frame, overlapping if it must.
-      const auto inside = std::find_if(places.begin(), places.end(), [&](const Label& label) {
-        return contains(layout_.frame, label.box);
-      });
-      if (inside != places.end()) placement.place_regardless(*inside);
+    std::vector<bool> done(drawn.size(), false);
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+      done[i] = chart_.markers[drawn[i].marker].name.empty();
     }
-  }
-
-  // True if the polyline `points` (chart coordinates) passes through `box` (page).
-  bool crosses(const Box& box, const std::vector<ChartPoint>& points) const {
-    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-      if (segment_meets_box({x(points[i].psi2), y(points[i].psi1)},
-                            {x(points[i + 1].psi2), y(points[i + 1].psi1)}, box)) {
-        return true;
+    // True if a label at `box`, joined to marker `i` by `leader` if any, hides nothing,
+    // reads as that marker's and crosses no leader; the leader, unless `over_markers`,
+    // passes over no other marker or label.
+    const auto clear = [&](std::size_t i, const Box& box, const std::optional<PageSegment>& leader,
+                           bool over_curves, bool over_markers = false) {
+      if (!over_curves && curves.crosses_any(grown(box, -1.0))) return false;
+      for (const PageSegment& other : leaders) {
+        if (crosses(other, box)) return false;
       }
-    }
-    return points.size() == 1 && segment_meets_box({x(points[0].psi2), y(points[0].psi1)},
-                                                   {x(points[0].psi2), y(points[0].psi1)}, box);
-  }
-  // True if `box` hides part of a curve other than `own`: one of another ratio, since a
-  // grasp's curve of a ratio in the family is drawn on top of the family's.
-  bool hides_other_curve(const Box& box, const figure::ChartCurve& own) const {
-    for (const figure::ChartCurve& curve : chart_.family) {
-      if (curve.ratio != own.ratio && crosses(box, curve.points)) return true;
-    }
-    for (const figure::GraspCurve& curve : chart_.grasp_curves) {
-      if (curve.curve.ratio != own.ratio && crosses(box, curve.curve.points)) return true;
-    }
-    return false;
-  }
-  // The curve's label: the first of its texts, longest first, that fits on the curve at
-  // one of its anchors; else the shortest beside the curve, joined to it by a leader line.
-  // False if neither fits (the legend then names the curve).
-  bool place_curve_label(const figure::ChartCurve& curve, const Rgb& colour,
-                         LabelPlacement& placement) {
-    if (curve.labels.empty()) return true;  // a curve drawn without a name
-    if (curve.along_edge != figure::ChartEdge::none) return false;  // the legend notes it
-    canvas_.use_font(kLabelFont);
-    std::vector<Label> places;
-    for (const std::string& text : curve.labels) {
-      for (const ChartPoint& anchor : curve.label_anchors) {
-        places.push_back(canvas_.label_centred_on(text, x(anchor.psi2), y(anchor.psi1), colour));
+      if (!leader) return nearest_marker_is(i, box, drawn);
+      for (std::size_t j = 0; j < boxes.size() && !over_markers; ++j) {
+        if (j != i && crosses(*leader, boxes[j])) return false;
       }
-    }
-    if (placement.place_first_free(places, [&](const Label& label) {
-          return !hides_other_curve(grown(label.box, 1.0), curve);
-        })) {
+      for (const Label& placed : placement.labels()) {
+        if (!over_markers && crosses(*leader, placed.box)) return false;
+      }
       return true;
-    }
-    for (const ChartPoint& anchor : curve.label_anchors) {
-      const PagePoint from{x(anchor.psi2), y(anchor.psi1)};
-      const std::vector<Label> around = canvas_.labels_around(
-          curve.labels.back(), from.x, from.y, kHalfPi, kCurveLeaderGap, colour);
-      const bool placed = placement.place_first_free(around, [&](const Label& label) {
-        const PagePoint to = nearest_point(label.box, from);
-        return !hides_other_curve(grown(label.box, 1.0), curve) &&
-               !crosses(label.box, curve.points) && !leader_crosses_other_curve(from, to, curve) &&
-               !leader_hides_marker(from, to);
-      });
-      if (placed) {
-        const Box& box = placement.labels().back().box;
-        curve_leaders_.push_back({from, nearest_point(box, from), colour});
+    };
+    // The first of `places` from `first` on that is free and clear, joined to marker i by a
+    // leader line at most `longest` long.
+    const auto place_led = [&](std::size_t i, const std::vector<Label>& places, std::size_t first,
+                               double longest, bool over_curves, bool over_markers = false) {
+      const PagePoint at = drawn[i].at;
+      for (std::size_t k = first; k < places.size(); ++k) {
+        const Label& label = places[k];
+        if (!placement.is_free(label.box)) continue;
+        const std::optional<PageSegment> leader = leader_to(at, label.box, longest);
+        if (!leader || !clear(i, label.box, leader, over_curves, over_markers)) continue;
+        placement.place_regardless(label);
+        leaders.push_back(*leader);
         return true;
-      }
-    }
-    return false;
-  }
-  // A leader that crosses another curve would seem to name that one.
-  bool leader_crosses_other_curve(PagePoint from, PagePoint to,
-                                  const figure::ChartCurve& own) const {
-    const auto crossed = [&](const figure::ChartCurve& curve) {
-      if (curve.ratio == own.ratio) return false;
-      const std::vector<ChartPoint>& points = curve.points;
-      for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-        if (segments_cross(from, to, {x(points[i].psi2), y(points[i].psi1)},
-                           {x(points[i + 1].psi2), y(points[i + 1].psi1)})) {
-          return true;
-        }
       }
       return false;
     };
-    for (const figure::ChartCurve& curve : chart_.family) {
-      if (crossed(curve)) return true;
+    // Tries `text` beside marker i, then (if `led`) a little away with a leader line.
+    const auto try_text = [&](std::size_t i, const std::string& text, bool led, bool bold,
+                              bool over_curves) {
+      canvas_.use_font(kLabelFont, bold);
+      const PagePoint at = drawn[i].at;
+      std::vector<Label> near = canvas_.labels_beside(text, at.x, at.y, gap, kText);
+      near.resize(std::min<std::size_t>(near.size(), 4));
+      if (placement.place_first_free(near, [&](const Label& label) {
+            return clear(i, label.box, std::nullopt, over_curves);
+          })) {
+        return true;
+      }
+      if (!led) return false;
+      const std::vector<Label> around = canvas_.labels_around(text, at.x, at.y, 0.0, gap, kText);
+      return place_led(i, around, kLabelsPerRing, kLongestLeader, over_curves);
+    };
+    // Whole names beside, then with a leader; off the curves if they can be, else across
+    // one, which the text's halo keeps in view (a whole name reads better than a cut one).
+    for (const bool over_curves : {false, true}) {
+      for (const bool led : {false, true}) {
+        for (std::size_t i = 0; i < drawn.size(); ++i) {
+          if (done[i]) continue;
+          done[i] = try_text(i, chart_.markers[drawn[i].marker].name, led, false, over_curves);
+          if (done[i]) (led ? names_led_ : names_beside_) += 1;
+        }
+      }
     }
-    for (const figure::GraspCurve& curve : chart_.grasp_curves) {
-      if (crossed(curve.curve)) return true;
+    // Shortened, longest first, but never so short that it reads as another's name.
+    for (const bool over_curves : {false, true}) {
+      for (std::size_t i = 0; i < drawn.size(); ++i) {
+        if (done[i]) continue;
+        canvas_.use_font(kLabelFont);
+        for (const std::string& text : shortened_names(drawn[i].marker)) {
+          if ((done[i] = try_text(i, text, true, false, over_curves))) {
+            ++names_shortened_;
+            break;
+          }
+        }
+      }
     }
-    return false;
+    // Numbered, in input order; over a curve if it must, since a number is small and the
+    // text's halo keeps the curve visible.
+    for (const bool over_curves : {false, true}) {
+      for (std::size_t i = 0; i < drawn.size(); ++i) {
+        if (done[i]) continue;
+        const std::string number = std::to_string(numbered_names_.size() + 1);
+        if ((done[i] = try_text(i, number, true, true, over_curves))) {
+          numbered_names_.push_back(chart_.markers[drawn[i].marker].name);
+        }
+      }
+    }
+    // Markers packed shoulder to shoulder: the number farther off, on a longer leader,
+    // which may pass over the marker's neighbours and their labels to get out of the pack
+    // (drawn under the labels, whose halos keep them legible over it).
+    for (const bool over_markers : {false, true}) {
+      for (std::size_t i = 0; i < drawn.size(); ++i) {
+        if (done[i]) continue;
+        canvas_.use_font(kLabelFont, true);
+        const std::string number = std::to_string(numbered_names_.size() + 1);
+        std::vector<Label> far =
+            canvas_.labels_around(number, drawn[i].at.x, drawn[i].at.y, 0.0, gap, kText);
+        const std::vector<Label> farther = canvas_.labels_around(
+            number, drawn[i].at.x, drawn[i].at.y, 0.0, gap + kFartherNumber, kText);
+        far.insert(far.end(), farther.begin(), farther.end());
+        if ((done[i] = place_led(i, far, 0, kLongestFarLeader, true, over_markers))) {
+          numbered_names_.push_back(chart_.markers[drawn[i].marker].name);
+        }
+      }
+    }
+    // A name with no free place at all is still numbered and listed, its number beside the
+    // marker, overlapping what it must.
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+      if (done[i]) continue;
+      canvas_.use_font(kLabelFont, true);
+      const std::string number = std::to_string(numbered_names_.size() + 1);
+      const std::vector<Label> near =
+          canvas_.labels_beside(number, drawn[i].at.x, drawn[i].at.y, gap, kText);
+      placement.place_regardless(near.front());
+      numbered_names_.push_back(chart_.markers[drawn[i].marker].name);
+      ++names_overlapping_;
+    }
   }
-  bool leader_hides_marker(PagePoint from, PagePoint to) const {
-    const std::vector<Box> markers = marker_boxes();
-    return std::any_of(markers.begin(), markers.end(),
-                       [&](const Box& box) { return segment_meets_box(from, to, box); });
+
+  // True if marker i's box is the nearest of all markers' to `box`, so the label reads as
+  // its own.
+  static bool nearest_marker_is(std::size_t i, const Box& box,
+                                const std::vector<DrawnMarker>& drawn) {
+    const auto distance = [&](PagePoint p) {
+      const double dx = std::max({box.x0 - p.x, 0.0, p.x - box.x1});
+      const double dy = std::max({box.y0 - p.y, 0.0, p.y - box.y1});
+      return std::hypot(dx, dy);
+    };
+    const double own = distance(drawn[i].at);
+    for (std::size_t j = 0; j < drawn.size(); ++j) {
+      if (j != i && distance(drawn[j].at) < own) return false;
+    }
+    return true;
   }
-  // Labels the grasps' own curves, then the family's; what finds no place is noted in the
-  // legend, by the curves it lies between, since C falls as r grows everywhere on the chart.
-  void place_curve_labels(LabelPlacement& placement) {
-    for (const figure::GraspCurve& curve : chart_.grasp_curves) {
+
+  // The leader from a marker's rim to the nearest point of a label's box; none if the label
+  // is too far for a short one.
+  std::optional<PageSegment> leader_to(PagePoint at, const Box& box, double longest) const {
+    const PagePoint near{std::clamp(at.x, box.x0, box.x1), std::clamp(at.y, box.y0, box.y1)};
+    const double distance = std::hypot(near.x - at.x, near.y - at.y);
+    if (distance > longest || distance == 0.0) return std::nullopt;
+    const double rim = 1.3 * marker_size() / distance;
+    if (rim >= 1.0) return PageSegment{near, near};
+    return PageSegment{{at.x + rim * (near.x - at.x), at.y + rim * (near.y - at.y)}, near};
+  }
+
+  void draw_leaders(const std::vector<PageSegment>& leaders) {
+    canvas_.set_colour(kQuietText);
+    cairo_set_line_width(cairo_, kLeaderLineWidth);
+    for (const PageSegment& leader : leaders) {
+      cairo_move_to(cairo_, leader.from.x, leader.from.y);
+      cairo_line_to(cairo_, leader.to.x, leader.to.y);
+    }
+    cairo_stroke(cairo_);
+  }
+
+  // Marker i's name cut short with an ellipsis, longest first, down to kShortestName
+  // characters; only cuts whose kept part begins no other marker's name, so that two
+  // shortened names never read alike. Empty when even that is not unique.
+  std::vector<std::string> shortened_names(std::size_t i) {
+    const std::string& name = chart_.markers[i].name;
+    std::vector<std::string> cuts;
+    std::string kept = name;
+    std::size_t characters = 0;
+    for (const char c : name) characters += (static_cast<unsigned char>(c) & 0xC0U) != 0x80U;
+    const bool has_spaces = name.find(' ', 1) != std::string::npos;
+    while (characters > kShortestName) {
+      // One whole UTF-8 character off the end: its continuation bytes, then its first.
+      while (!kept.empty()) {
+        const auto last = static_cast<unsigned char>(kept.back());
+        kept.pop_back();
+        if ((last & 0xC0U) != 0x80U) break;
+      }
+      --characters;
+      // Cut between words where the name has them: "grasp 04: wooden…", not "grasp 04: wo…".
+      if (kept.empty() || kept.back() == ' ') continue;
+      if (has_spaces && name[kept.size()] != ' ') continue;
+      const bool unique = std::none_of(
+          chart_.markers.begin(), chart_.markers.end(), [&](const figure::ChartMarker& other) {
+            return &other != &chart_.markers[i] && other.name.rfind(kept, 0) == 0;
+          });
+      if (!unique) break;  // shorter cuts are no more unique
+      cuts.push_back(kept + "\u2026");
+    }
+    return cuts;
+  }
+
+  // "×3" beside each group of three or more markers, and beside each group that shows
+  // only one marker of each outcome.
+  void place_count_labels(LabelPlacement& placement, const std::vector<MarkerGroup>& groups,
+                          const SegmentIndex& curves) {
+    canvas_.use_font(kLabelFont, true);
+    for (const MarkerGroup& group : groups) {
+      if (group.members.size() < 3 && group.shown.size() == group.members.size()) continue;
+      const std::string text = "\u00d7" + std::to_string(group.members.size());
+      const double gap = group.ring + marker_size() + 3.0;
+      // Only close by, so that the count reads as this group's.
+      std::vector<Label> places =
+          canvas_.labels_around(text, group.centre.x, group.centre.y, kQuarterPi, gap, kText);
+      places.resize(2 * kLabelsPerRing);
+      if (!placement.place_first_free(places, [&](const Label& label) {
+            return !curves.crosses_any(grown(label.box, -1.0));
+          })) {
+        placement.place_first_free(places);
+      }
+    }
+  }
+
+  // The first of the curve's labels, longest first, that fits beside it at one of its
+  // anchors: just off the curve on either side, crossing no curve (its own included, so
+  // that no label cuts a gap in a curve), and clearly nearer its own curve than any other.
+  // False if it fits nowhere (the legend then names the curve), or the curve lies along an
+  // edge, where no label could say which it is (the legend notes it).
+  bool place_curve_label(const figure::ChartCurve& curve, std::size_t owner, const Rgb& colour,
+                         LabelPlacement& placement, const SegmentIndex& curves) {
+    if (curve.labels.empty()) return true;  // a curve drawn without a name
+    if (curve.along_edge != figure::ChartEdge::none) return false;
+    canvas_.use_font(kLabelFont);
+    const std::vector<PagePoint> points = on_page(curve.points);
+    if (points.size() < 2) return false;
+    std::vector<Label> places;
+    for (const std::string& text : curve.labels) {
+      for (const ChartPoint& anchor : curve.label_anchors) {
+        const std::vector<Label> beside = canvas_.labels_beside_curve(
+            text, points, {x(anchor.psi2), y(anchor.psi1)}, kCurveLabelGap, colour);
+        places.insert(places.end(), beside.begin(), beside.end());
+      }
+    }
+    const auto beside_own = [&](const Label& label) {
+      if (curves.crosses_any(label.box)) return false;
+      const PagePoint centre{0.5 * (label.box.x0 + label.box.x1),
+                             0.5 * (label.box.y0 + label.box.y1)};
+      return kOwnCurveMargin * curves.distance_to(centre, owner) <
+             curves.distance_to_others(centre, owner);
+    };
+    if (placement.place_first_free(places, beside_own)) return true;
+    // Where curves run too close for a label beside one (the middle of the family), on the
+    // curve itself, as a contour's label: the text's translucent halo lightens the curve
+    // only between its glyphs, so the curve still runs on through it, and the label
+    // crosses no other curve.
+    std::vector<Label> on_curve;
+    for (const std::string& text : curve.labels) {
+      for (const ChartPoint& anchor : curve.label_anchors) {
+        on_curve.push_back(canvas_.label_centred_on(text, x(anchor.psi2), y(anchor.psi1), colour));
+      }
+    }
+    const auto crosses_no_other = [&](const Label& label) {
+      return !curves.crosses_any(grown(label.box, 1.0), owner);
+    };
+    if (placement.place_first_free(on_curve, crosses_no_other)) return true;
+    // Among many markers there may be no free place at all; a curve that says which it is
+    // matters more than the few markers its text lies over, which the halo only lightens.
+    return chart_.density != figure::MarkerDensity::few &&
+           (placement.place_first_clear_of_labels(places, beside_own) ||
+            placement.place_first_clear_of_labels(on_curve, crosses_no_other));
+  }
+  void place_curve_labels(LabelPlacement& placement, const SegmentIndex& curves) {
+    for (std::size_t j = 0; j < chart_.grasp_curves.size(); ++j) {
+      const figure::GraspCurve& curve = chart_.grasp_curves[j];
       // A grasp curve on top of a family curve is labelled once, by the family.
       const bool in_family = std::any_of(
           chart_.family.begin(), chart_.family.end(),
           [&](const figure::ChartCurve& family) { return family.ratio == curve.curve.ratio; });
-      if (!in_family && !place_curve_label(curve.curve, grasp_curve_colour(curve), placement)) {
+      if (!in_family && !place_curve_label(curve.curve, grasp_curve_owner(j),
+                                           grasp_curve_colour(curve), placement, curves)) {
         unlabelled_curves_.push_back(&curve.curve);
       }
     }
-    for (const figure::ChartCurve& curve : chart_.family) {
+    for (std::size_t i = 0; i < chart_.family.size(); ++i) {
+      const figure::ChartCurve& curve = chart_.family[i];
       const Rgb colour = data_on_chart() ? kCurveLabelBehindData : family_colour(curve.ratio);
-      if (!place_curve_label(curve, colour, placement)) unlabelled_curves_.push_back(&curve);
-    }
-  }
-  void draw_curve_leaders() {
-    cairo_set_line_width(cairo_, kLeaderLineWidth);
-    for (const Leader& leader : curve_leaders_) {
-      canvas_.set_colour(leader.colour);
-      cairo_move_to(cairo_, leader.from.x, leader.from.y);
-      cairo_line_to(cairo_, leader.to.x, leader.to.y);
-      cairo_stroke(cairo_);
+      if (!place_curve_label(curve, i, colour, placement, curves)) {
+        unlabelled_curves_.push_back(&curve);
+      }
     }
   }
 
@@ -697,7 +1116,38 @@ class ChartPainter {
       }
       sections.push_back(std::move(outside));
     }
+    add_plot_notes(sections);
     return sections;
+  }
+  // What the plot could not show as it is: the grasps of a crowd that share a dot, and the
+  // names it could not show whole (a note that names were cut short, and the numbered
+  // markers' whole names).
+  void add_plot_notes(std::vector<LegendSection>& sections) const {
+    const auto note = [](std::string text) {
+      return LegendItem{std::move(text), {}, {}, {}, LegendItem::Kind::note};
+    };
+    if (shared_dots_ > 0) {
+      sections.push_back({"Dots",
+                          {note(std::to_string(shared_dots_) +
+                                " grasps lie at the same point as another, one dot for each "
+                                "point")}});
+    }
+    if (names_shortened_ == 0 && numbered_names_.empty()) return;
+    LegendSection names{numbered_names_.empty() ? "Names" : "Names by number", {}};
+    if (names_shortened_ > 0) {
+      names.items.push_back(note(std::to_string(names_shortened_) +
+                                 (names_shortened_ == 1 ? " name" : " names") +
+                                 " cut short (\u2026) to fit beside " +
+                                 (names_shortened_ == 1 ? "its marker" : "their markers")));
+    }
+    if (!numbered_names_.empty()) {
+      names.items.push_back(note("numbered on the chart where a name found no room"));
+      for (std::size_t i = 0; i < numbered_names_.size(); ++i) {
+        names.items.push_back(
+            {std::to_string(i + 1), numbered_names_[i], {}, {}, LegendItem::Kind::keyed});
+      }
+    }
+    sections.push_back(std::move(names));
   }
   // The curves with no label on the chart: each by where it lies, or, more than
   // kMostCurveNotes of them, those off the edges in one entry in the order they lie.
@@ -770,13 +1220,14 @@ class ChartPainter {
       return;
     }
     const double column_width = (panel_.x1 - panel_.x0) / static_cast<double>(legend_columns_);
-    const bool described = column_width >= kNarrowestDescribedLegend;
+    const double text_width = column_width - kLegendColumnSpacing;
+    const bool described = text_width >= kNarrowestDescribedLegend;
     double row_top = panel_.y0;
     for (std::size_t first = 0; first < legend_.size(); first += legend_columns_) {
       const std::size_t last = std::min(legend_.size(), first + legend_columns_);
       double row_height = 0;
       for (std::size_t i = first; i < last; ++i) {
-        row_height = std::max(row_height, section_height(legend_[i], described));
+        row_height = std::max(row_height, section_height(legend_[i], text_width));
       }
       for (std::size_t i = first; i < last; ++i) {
         const double left = panel_.x0 + static_cast<double>(i - first) * column_width;
@@ -802,7 +1253,13 @@ class ChartPainter {
       if (!legend.heading(section.heading)) continue;
       if (report_) report_->headings.push_back(section.heading);
       for (const LegendItem& item : section.items) {
-        legend.entry(item.name, item.description_for(described), item.symbol);
+        switch (item.kind) {
+          case LegendItem::Kind::note: legend.note(item.name); break;
+          case LegendItem::Kind::keyed: legend.keyed_entry(item.name, item.description); break;
+          case LegendItem::Kind::entry:
+            legend.entry(item.name, item.description_for(described), item.symbol);
+            break;
+        }
       }
     }
   }
@@ -813,12 +1270,6 @@ class ChartPainter {
   PageOptions page_;
   ChartReport* report_;
   PageLayout layout_{};
-  struct Leader {
-    PagePoint from{};
-    PagePoint to{};
-    Rgb colour{};
-  };
-  std::vector<Leader> curve_leaders_;
   std::vector<const figure::ChartCurve*> unlabelled_curves_;
   std::vector<LegendSection> legend_;
   bool has_panel_{};
@@ -827,6 +1278,15 @@ class ChartPainter {
   Box panel_{};
   std::vector<std::string> title_lines_;
   double title_size_{kTitleFont};
+  // How the markers' names were shown (place_marker_labels), for the legend's note; the
+  // numbered ones' whole names, number 1 first.
+  std::size_t names_beside_{};
+  std::size_t names_led_{};
+  std::size_t names_shortened_{};
+  std::size_t names_overlapping_{};
+  std::vector<std::string> numbered_names_{};
+  // Grasps of a crowd at the same point as another (count_shared_dots).
+  std::size_t shared_dots_{};
 };
 
 }  // namespace
