@@ -700,9 +700,15 @@ bool LegendPanel::next_column() {
   return true;
 }
 
-bool LegendPanel::heading(const std::string& text) {
+bool LegendPanel::heading(const std::string& text, double first_entry) {
   canvas_.use_font(kLegendFont, true);
-  if (!room_for(16)) return false;
+  if (!room_for(16 + first_entry)) {
+    if (first_entry > 0) {
+      truncated_ = true;
+      left_out_.push_back(text);
+    }
+    return false;
+  }
   line_ += 12;
   labels_.push_back(canvas_.show_text(canvas_.fitted(text, column_.x1 - column_.x0), column_.x0,
                                       line_, 0.0, kText));

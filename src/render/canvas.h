@@ -270,8 +270,9 @@ class LegendPanel {
   static constexpr double kDescribedEntryHeight = 30;
   static constexpr double kPadding = 4;
 
-  /// Starts a section headed `text`; false, drawing nothing, if it has no room.
-  bool heading(const std::string& text);
+  /// Starts a section headed `text`; false, drawing nothing, if it has no room, or none for
+  /// `first_entry` more below it (so that a heading never ends a column alone).
+  bool heading(const std::string& text, double first_entry = 0);
   /// An entry: `symbol` at the left, then `name` and, below it, a quieter `description`
   /// unless that is empty. Left out, for the closing note, if it has no room.
   void entry(const std::string& name, const std::string& description, const Symbol& symbol = {});

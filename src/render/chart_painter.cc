@@ -91,6 +91,12 @@ class ChartPainter {
         shared_dots_ > 0) {
       lay_out_page();
     }
+    // Numbers on the chart are no use without their names in the legend.
+    if (!numbered_names_.empty() && !legend_fits()) {
+      may_number_ = false;
+      plan_plot();
+      lay_out_page();
+    }
   }
 
   PageLayout draw() {
@@ -201,6 +207,18 @@ class ChartPainter {
     }
   }
 
+  // True if the whole legend fits where the layout put it.
+  bool legend_fits() {
+    if (legend_below_) {
+      return panel_.y0 + below_legend_height(legend_columns_) <= page_.height - 6;
+    }
+    double height = 2 * LegendPanel::kPadding;
+    for (const LegendSection& section : legend_) {
+      height += section_height(section, panel_.x1 - panel_.x0);
+    }
+    return panel_.y0 + height <= page_.height - 6;
+  }
+
   // The height of the legend below the plot, `per_row` sections to a row.
   double below_legend_height(std::size_t per_row) {
     const double column = (page_.width - 16) / static_cast<double>(per_row) - kLegendColumnSpacing;
@@ -215,24 +233,22 @@ class ChartPainter {
     return total;
   }
   double section_height(const LegendSection& section, double width) {
-    const bool described = width >= kNarrowestDescribedLegend;
     double height = LegendPanel::kHeadingHeight;
-    for (const LegendItem& item : section.items) {
-      switch (item.kind) {
-        case LegendItem::Kind::note:
-          height += LegendPanel::note_height(canvas_, item.name, width);
-          break;
-        case LegendItem::Kind::keyed:
-          height += LegendPanel::keyed_entry_height(canvas_, item.description, width);
-          break;
-        case LegendItem::Kind::entry:
-          height += item.description_for(described).empty() ? LegendPanel::kEntryHeight
-                                                             : LegendPanel::kDescribedEntryHeight;
-          break;
-      }
-    }
+    for (const LegendItem& item : section.items) height += item_height(item, width);
     return height;
   }
+  double item_height(const LegendItem& item, double width) {
+    switch (item.kind) {
+      case LegendItem::Kind::note: return LegendPanel::note_height(canvas_, item.name, width);
+      case LegendItem::Kind::keyed:
+        return LegendPanel::keyed_entry_height(canvas_, item.description, width);
+      case LegendItem::Kind::entry: break;
+    }
+    return item.description_for(width >= kNarrowestDescribedLegend).empty()
+               ? LegendPanel::kEntryHeight
+               : LegendPanel::kDescribedEntryHeight;
+  }
+
 
   double x(double psi2) const { return layout_.x_of(psi2); }
   double y(double psi1) const { return layout_.y_of(psi1); }
@@ -428,6 +444,7 @@ class ChartPainter {
   };
   PlotPlan plan_plot() {
     names_beside_ = names_led_ = names_shortened_ = names_overlapping_ = shared_dots_ = 0;
+    names_left_off_ = 0;
     numbered_names_.clear();
     unlabelled_curves_.clear();
     std::vector<MarkerGroup> groups = grouped_markers();
@@ -746,6 +763,12 @@ class ChartPainter {
           }
         }
       }
+    }
+    // A legend too small for the list of numbered names: the rest are left off, and the
+    // legend says how many.
+    if (!may_number_) {
+      names_left_off_ = static_cast<std::size_t>(std::count(done.begin(), done.end(), false));
+      return;
     }
     // Numbered, in input order; over a curve if it must, since a number is small and the
     // text's halo keeps the curve visible.
@@ -1132,8 +1155,13 @@ class ChartPainter {
                                 " grasps lie at the same point as another, one dot for each "
                                 "point")}});
     }
-    if (names_shortened_ == 0 && numbered_names_.empty()) return;
+    if (names_shortened_ == 0 && numbered_names_.empty() && names_left_off_ == 0) return;
     LegendSection names{numbered_names_.empty() ? "Names" : "Names by number", {}};
+    if (names_left_off_ > 0) {
+      names.items.push_back(note(std::to_string(names_left_off_) +
+                                 (names_left_off_ == 1 ? " name" : " names") +
+                                 " left off for want of room"));
+    }
     if (names_shortened_ > 0) {
       names.items.push_back(note(std::to_string(names_shortened_) +
                                  (names_shortened_ == 1 ? " name" : " names") +
@@ -1147,7 +1175,10 @@ class ChartPainter {
             {std::to_string(i + 1), numbered_names_[i], {}, {}, LegendItem::Kind::keyed});
       }
     }
-    sections.push_back(std::move(names));
+    // Right after the outcomes: a number on the chart means nothing without its name, so
+    // where the legend runs out of room the curves' explanations go first.
+    const bool after_outcomes = !sections.empty() && sections.front().heading == "Outcome";
+    sections.insert(sections.begin() + (after_outcomes ? 1 : 0), std::move(names));
   }
   // The curves with no label on the chart: each by where it lies, or, more than
   // kMostCurveNotes of them, those off the edges in one entry in the order they lie.
@@ -1171,8 +1202,9 @@ class ChartPainter {
       if (curve != inside.front()) ratios += ", ";
       ratios += curve->labels.back().substr(std::string("r = ").size());
     }
-    curves.items.push_back({"unlabelled: " + ratios, "each lower than the one before", {},
-                            "top to bottom"});
+    // A note, which wraps, since the list may be long.
+    curves.items.push_back({"Unlabelled, from the top: " + ratios + " (C falls as r grows)", {},
+                            {}, {}, LegendItem::Kind::note});
   }
   // A legend entry for a curve that has no label on the chart: along which edge it lies,
   // or which curves it lies between (C falls as r grows, at every psi2 of the chart).
@@ -1214,14 +1246,13 @@ class ChartPainter {
   void draw_panel() {
     if (!legend_below_) {
       LegendPanel legend(canvas_, panel_, page_.height - 6, layout_.labels);
-      fill_panel(legend, legend_, panel_.x1 - panel_.x0 >= kNarrowestDescribedLegend);
+      fill_panel(legend, legend_, panel_.x1 - panel_.x0);
       legend.finish();
       report_legend(legend);
       return;
     }
     const double column_width = (panel_.x1 - panel_.x0) / static_cast<double>(legend_columns_);
     const double text_width = column_width - kLegendColumnSpacing;
-    const bool described = text_width >= kNarrowestDescribedLegend;
     double row_top = panel_.y0;
     for (std::size_t first = 0; first < legend_.size(); first += legend_columns_) {
       const std::size_t last = std::min(legend_.size(), first + legend_columns_);
@@ -1234,7 +1265,7 @@ class ChartPainter {
         const Box column{left, row_top, left + column_width - kLegendColumnSpacing,
                          panel_.y1};
         LegendPanel legend(canvas_, column, panel_.y1, layout_.labels);
-        fill_panel(legend, std::span<const LegendSection>(&legend_[i], 1), described);
+        fill_panel(legend, std::span<const LegendSection>(&legend_[i], 1), text_width);
         legend.finish();
         report_legend(legend);
       }
@@ -1248,9 +1279,15 @@ class ChartPainter {
                              legend.left_out().end());
   }
   void fill_panel(LegendPanel& legend, std::span<const LegendSection> sections,
-                  bool described) {
+                  double width) {
+    const bool described = width >= kNarrowestDescribedLegend;
     for (const LegendSection& section : sections) {
-      if (!legend.heading(section.heading)) continue;
+      // The heading with room for its first entry, or not at all.
+      const double first = section.items.empty() ? 0.0 : item_height(section.items.front(), width);
+      if (!legend.heading(section.heading,
+                          first + LegendPanel::kHeadingHeight - LegendPanel::kEntryHeight + 1)) {
+        continue;
+      }
       if (report_) report_->headings.push_back(section.heading);
       for (const LegendItem& item : section.items) {
         switch (item.kind) {
@@ -1285,6 +1322,10 @@ class ChartPainter {
   std::size_t names_shortened_{};
   std::size_t names_overlapping_{};
   std::vector<std::string> numbered_names_{};
+  // False when the legend has no room to list numbered names: names that fit nowhere are
+  // left off instead, and counted.
+  bool may_number_{true};
+  std::size_t names_left_off_{};
   // Grasps of a crowd at the same point as another (count_shared_dots).
   std::size_t shared_dots_{};
 };

@@ -224,15 +224,16 @@ TEST(ChartLayout, TickLabelsThinOutRatherThanCollide) {
 }
 
 // True if the legend names the curve of `ratio`: on its own ("r = 0.1, unlabelled") or
-// among the unlabelled ("unlabelled: r = -0.6, 0.1, 0.25").
+// among the unlabelled ("Unlabelled, from the top: r = -0.6, 0.1, 0.25 (...)").
 bool legend_names_curve(const ChartReport& report, double ratio) {
   const std::string label = figure::curve_label(ratio);
   const std::string number = label.substr(std::string("r = ").size());
-  const std::string combined = "unlabelled: r = ";
+  const std::string combined = "Unlabelled, from the top: r = ";
   return std::any_of(report.shown.begin(), report.shown.end(), [&](const std::string& entry) {
     if (entry.rfind(label + ",", 0) == 0) return true;
     if (entry.rfind(combined, 0) != 0) return false;
-    const std::string list = ", " + entry.substr(combined.size()) + ",";
+    std::string list = ", " + entry.substr(combined.size());
+    list = list.substr(0, list.find(" (")) + ",";
     return list.find(", " + number + ",") != std::string::npos;
   });
 }
@@ -252,9 +253,10 @@ TEST(ChartLayout, EveryCurveIsLabelledOrNamedInTheLegend) {
   }
 }
 
-// Twenty named grasps that share one ratio still say it somewhere on every page, and a
-// grasps' curve on top of the family's curve of its ratio does not keep that curve from
-// its label.
+// Twenty named grasps that share one ratio still say it somewhere on every page (where
+// the legend cannot hold everything, numbered names and all, it says that it left
+// something out), and a grasps' curve on top of the family's curve of its ratio does not
+// keep that curve from its label.
 TEST(ChartLayout, EveryGraspsCurveIsLabelledOrNamedInTheLegend) {
   for (const double ratio : {0.4, 0.0}) {
     figure::ChartBuilder builder;
@@ -266,7 +268,8 @@ TEST(ChartLayout, EveryGraspsCurveIsLabelledOrNamedInTheLegend) {
     for (const PageOptions& page : kPageSizes) {
       const Drawn drawn = draw(chart, page);
       for (const double unlabelled : drawn.report.unlabelled_ratios) {
-        EXPECT_TRUE(legend_names_curve(drawn.report, unlabelled))
+        const bool said_left_out = !drawn.report.left_out.empty();
+        EXPECT_TRUE(legend_names_curve(drawn.report, unlabelled) || said_left_out)
             << unlabelled << " at " << page.width << " x " << page.height;
       }
     }
