@@ -191,6 +191,25 @@ std::string tick_label(double radians, bool degrees) {
 
 namespace {
 
+// A grasp's name as the chart shows it: printable, without white space at either end, and
+// at most kLongestShownName characters; empty if nothing is left.
+std::string shown_grasp_name(const std::string& name) {
+  std::string shown = printable_text(name);
+  const std::size_t first = shown.find_first_not_of(' ');
+  if (first == std::string::npos) return {};
+  shown = shown.substr(first, shown.find_last_not_of(' ') - first + 1);
+  std::size_t characters = 0;
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    if ((static_cast<unsigned char>(shown[i]) & 0xC0U) == 0x80U) continue;  // continuation
+    if (characters++ == kLongestShownName) {
+      shown.resize(i);
+      shown += "\u2026";
+      break;
+    }
+  }
+  return shown;
+}
+
 ShadedRegion b4_region(double ratio) {
   // B3 does not depend on the angles (12)-(13).
   return ShadedRegion{ratio, b4_polygon(ratio), contact_3_can_break(ratio)};
@@ -202,8 +221,8 @@ void ChartBuilder::add_grasp(const std::string& name, const GraspConfiguration& 
   ++chart_.grasp_count;
   const LiftabilityResult result = classify(grasp);
   ++chart_.outcome_counts[outcome_index(result.outcome)];
-  const std::string shown_name =
-      name.empty() ? "grasp " + std::to_string(chart_.grasp_count) : printable_text(name);
+  std::string shown_name = shown_grasp_name(name);
+  if (shown_name.empty()) shown_name = "grasp " + std::to_string(chart_.grasp_count);
   if (result.outcome == Outcome::slide) {
     if (slides_.size() < kMaxListedSlides) slides_.push_back({shown_name, result.psi1, result.psi2});
     ++chart_.slide_count;
@@ -241,7 +260,12 @@ Chart ChartBuilder::finish(const ChartOptions& options) && {
   }
   chart_.psi2_title = "\u03c8\u2082  (finger 2, region S\u2032)";
   chart_.psi1_title = "\u03c8\u2081  (finger 1, region S)";
-  for (const double ratio : options.ratios) chart_.family.push_back(make_curve(ratio, options.label_digits));
+  // A ratio given twice is one curve.
+  for (const double ratio : options.ratios) {
+    const bool seen = std::any_of(chart_.family.begin(), chart_.family.end(),
+                                  [&](const ChartCurve& curve) { return curve.ratio == ratio; });
+    if (!seen) chart_.family.push_back(make_curve(ratio, options.label_digits));
+  }
   if (options.shaded_ratio) chart_.shaded = b4_region(*options.shaded_ratio);
   for (const Slide& slide : slides_) {
     chart_.slides.push_back(

@@ -231,6 +231,21 @@ std::string Canvas::fitted(std::string text, double width) {
   return text;
 }
 
+std::string Canvas::fitted_in_middle(const std::string& text, double width) {
+  if (text_width(text) <= width) return text;
+  // Whole UTF-8 characters from the end while they take at most two fifths of the width.
+  std::size_t tail_start = text.size();
+  while (tail_start > 0) {
+    std::size_t start = tail_start - 1;
+    while (start > 0 && (static_cast<unsigned char>(text[start]) & 0xC0U) == 0x80U) --start;
+    if (text_width(text.substr(start)) > 0.4 * width) break;
+    tail_start = start;
+  }
+  const std::string tail = text.substr(tail_start);
+  const std::string head = fitted(text.substr(0, tail_start), width - text_width(tail));
+  return head + tail;  // the head ends in the ellipsis
+}
+
 double Canvas::centred_baseline(double y) {
   const cairo_font_extents_t font = font_extents();
   return y + 0.5 * (font.ascent - font.descent);
@@ -727,8 +742,8 @@ void LegendPanel::entry(const std::string& name, const std::string& description,
   }
   shown_.push_back(name);
   // The symbol in a column of its own at the left, the text beside it.
-  const double text_left = left_ + 24;
-  const double text_room = width_ - 24;
+  const double text_left = left_ + kTextIndent;
+  const double text_room = width_ - kTextIndent;
   canvas_.use_font(kLegendFont);
   line_ += 12;
   if (symbol) symbol(left_ + 10, line_ - 4);
@@ -748,10 +763,11 @@ double LegendPanel::note_height(Canvas& canvas, const std::string& text, double 
   return 12.0 * static_cast<double>(canvas.wrapped(text, width).size()) + 3;
 }
 
-double LegendPanel::keyed_entry_height(Canvas& canvas, const std::string& text, double width) {
+double LegendPanel::keyed_entry_height(Canvas& canvas, const std::string& text, double width,
+                                       std::size_t lines) {
   canvas.use_font(kLegendFont);
-  const std::size_t lines = std::min(kKeyedEntryLines, canvas.wrapped(text, width - 24).size());
-  return 13.0 * static_cast<double>(lines) + 4;
+  const std::size_t used = std::min(lines, canvas.wrapped(text, width - kTextIndent).size());
+  return 13.0 * static_cast<double>(used) + 4;
 }
 
 void LegendPanel::note(const std::string& text) {
@@ -771,18 +787,20 @@ void LegendPanel::note(const std::string& text) {
   line_ += 3;
 }
 
-void LegendPanel::keyed_entry(const std::string& key, const std::string& text) {
-  const double text_room = width_ - 24;
+void LegendPanel::keyed_entry(const std::string& key, const std::string& text,
+                              std::size_t most_lines) {
+  const double text_room = width_ - kTextIndent;
   canvas_.use_font(kLegendFont);
   std::vector<std::string> lines = canvas_.wrapped(text, text_room);
-  if (lines.size() > kKeyedEntryLines) {
+  most_lines = std::max<std::size_t>(1, most_lines);
+  if (lines.size() > most_lines) {
     // The last line kept runs on into the first left off, cut short where it fits.
-    std::string last = lines[kKeyedEntryLines - 1];
-    for (std::size_t i = kKeyedEntryLines; i < lines.size(); ++i) last += " " + lines[i];
-    lines.resize(kKeyedEntryLines);
-    lines.back() = canvas_.fitted(last, text_room);
+    std::string last = lines[most_lines - 1];
+    for (std::size_t i = most_lines; i < lines.size(); ++i) last += " " + lines[i];
+    lines.resize(most_lines);
+    lines.back() = canvas_.fitted_in_middle(last, text_room);
   }
-  const double height = keyed_entry_height(canvas_, text, width_);
+  const double height = keyed_entry_height(canvas_, text, width_, most_lines);
   if (!room_for(height) && !(next_column() && room_for(height))) {
     truncated_ = true;
     left_out_.push_back(text);
@@ -795,7 +813,7 @@ void LegendPanel::keyed_entry(const std::string& key, const std::string& text) {
   canvas_.use_font(kLegendFont);
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (i > 0) line_ += 13;
-    labels_.push_back(canvas_.show_text(lines[i], left_ + 24, line_, 0.0, kText));
+    labels_.push_back(canvas_.show_text(lines[i], left_ + kTextIndent, line_, 0.0, kText));
   }
   line_ += 5;
 }

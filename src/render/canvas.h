@@ -162,6 +162,10 @@ class Canvas {
   /// `text` cut, with an ellipsis, to at most `width` in the current font, whole UTF-8
   /// characters at a time.
   std::string fitted(std::string text, double width);
+  /// `text` cut in the middle, with an ellipsis, to at most `width` in the current font: its
+  /// end (up to two fifths of the width) kept, since names that share a long beginning
+  /// differ at their ends.
+  std::string fitted_in_middle(const std::string& text, double width);
   /// The baseline that centres the current font's capital letters on y.
   double centred_baseline(double y);
   /// Draws `text` with its baseline at y; `align` 0 puts x at its left end, 0.5 at its
@@ -269,6 +273,8 @@ class LegendPanel {
   static constexpr double kEntryHeight = 17;
   static constexpr double kDescribedEntryHeight = 30;
   static constexpr double kPadding = 4;
+  /// Where an entry's text starts, past its symbol's column.
+  static constexpr double kTextIndent = 24;
 
   /// Starts a section headed `text`; false, drawing nothing, if it has no room, or none for
   /// `first_entry` more below it (so that a heading never ends a column alone).
@@ -281,11 +287,15 @@ class LegendPanel {
   void note(const std::string& text);
   /// An entry keyed by a short `key` (a number on the figure) in the symbol's column, its
   /// `text` wrapped onto at most kKeyedEntryLines lines, the last cut short if need be.
-  void keyed_entry(const std::string& key, const std::string& text);
+  /// At most `lines` lines (kKeyedEntryLines unless given).
+  void keyed_entry(const std::string& key, const std::string& text,
+                   std::size_t lines = kKeyedEntryLines);
   static constexpr std::size_t kKeyedEntryLines = 3;
-  /// The height that note(text) and keyed_entry(key, text) take in a column `width` wide.
+  /// The height that note(text) and keyed_entry(key, text, lines) take in a column `width`
+  /// wide.
   static double note_height(Canvas& canvas, const std::string& text, double width);
-  static double keyed_entry_height(Canvas& canvas, const std::string& text, double width);
+  static double keyed_entry_height(Canvas& canvas, const std::string& text, double width,
+                                   std::size_t lines = kKeyedEntryLines);
 
   /// Ends the panel: says "(more than fits here)" if an entry was left out and the note has
   /// room, and adds the whole panel's box to the labels, since its symbols are drawn too.

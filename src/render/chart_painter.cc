@@ -63,9 +63,6 @@ struct LegendItem {
   /// What a column too narrow for the description says instead (often nothing).
   std::string short_description{};
   Kind kind{Kind::entry};
-  const std::string& description_for(bool described) const {
-    return described || kind == Kind::keyed ? description : short_description;
-  }
 };
 struct LegendSection {
   std::string heading{};
@@ -91,11 +88,19 @@ class ChartPainter {
         shared_dots_ > 0) {
       lay_out_page();
     }
-    // Numbers on the chart are no use without their names in the legend.
-    if (!numbered_names_.empty() && !legend_fits()) {
+    // Numbers on the chart are no use without their names in the legend: where the list
+    // does not fit, its names take fewer lines, down to one; only where even that does not
+    // fit are the names that found no room left off.
+    while (!numbered_names_.empty() && !names_fit_in_legend()) {
+      if (keyed_lines_ > 1) {
+        --keyed_lines_;
+        legend_ = legend_sections();
+        continue;
+      }
       may_number_ = false;
       plan_plot();
       lay_out_page();
+      break;
     }
   }
 
@@ -152,9 +157,11 @@ class ChartPainter {
                  height - top - bottom);
     // Below: the sections side by side in columns, as many rows as they need.
     const std::size_t sections = legend_.size();
+    const double below_width = width - 8 - (left - kTickLabelGap - widest_psi1_tick -
+                                            kPsi1TitleGap - axis.ascent);
     const std::size_t per_row = std::clamp<std::size_t>(
-        static_cast<std::size_t>((width - 16) / kNarrowestDescribedLegend), 1, sections);
-    const double below_height = has_panel_ ? below_legend_height(per_row) + 8 : 0.0;
+        static_cast<std::size_t>(below_width / kNarrowestDescribedLegend), 1, sections);
+    const double below_height = has_panel_ ? below_legend_height(per_row, below_width) + 8 : 0.0;
     const double below_side = std::min(width - left - right_of_plot,
                                        height - top - bottom - below_height);
     legend_below_ = has_panel_ && below_side > kBelowLegendGain * beside_side;
@@ -169,7 +176,9 @@ class ChartPainter {
     layout_.window = {kChartPsi2Min, kChartPsi1Min, kChartPsi2Max, kChartPsi1Max};
     if (legend_below_) {
       const double panel_top = layout_.frame.y1 + bottom + 4;
-      panel_ = {8, panel_top, width - 8, height - 6};
+      // Under the plot and its tick labels, from the margin of the axis title.
+      panel_ = {left - kTickLabelGap - widest_psi1_tick - kPsi1TitleGap - axis.ascent, panel_top,
+                width - 8, height - 6};
       legend_columns_ = per_row;
     } else {
       panel_ = {layout_.frame.x1 + 22, y0, std::max(layout_.frame.x1 + 22, width - 8),
@@ -207,21 +216,26 @@ class ChartPainter {
     }
   }
 
-  // True if the whole legend fits where the layout put it.
-  bool legend_fits() {
-    if (legend_below_) {
-      return panel_.y0 + below_legend_height(legend_columns_) <= page_.height - 6;
-    }
+  // True if the legend's outcomes and its list of numbered names fit where the layout put
+  // the legend; what follows them gives way, with a note, where room runs out.
+  bool names_fit_in_legend() {
+    const double width = legend_below_
+                             ? (panel_.x1 - panel_.x0) / static_cast<double>(legend_columns_) -
+                                   kLegendColumnSpacing
+                             : panel_.x1 - panel_.x0;
     double height = 2 * LegendPanel::kPadding;
     for (const LegendSection& section : legend_) {
-      height += section_height(section, panel_.x1 - panel_.x0);
+      if (section.heading != "Outcome" && section.heading.rfind("Names", 0) != 0) continue;
+      const double section_tall = section_height(section, width);
+      height = legend_below_ ? std::max(height, section_tall + 2 * LegendPanel::kPadding)
+                             : height + section_tall;
     }
     return panel_.y0 + height <= page_.height - 6;
   }
 
   // The height of the legend below the plot, `per_row` sections to a row.
-  double below_legend_height(std::size_t per_row) {
-    const double column = (page_.width - 16) / static_cast<double>(per_row) - kLegendColumnSpacing;
+  double below_legend_height(std::size_t per_row, double below_width) {
+    const double column = below_width / static_cast<double>(per_row) - kLegendColumnSpacing;
     double total = 0;
     for (std::size_t first = 0; first < legend_.size(); first += per_row) {
       double row = 0;
@@ -237,16 +251,26 @@ class ChartPainter {
     for (const LegendItem& item : section.items) height += item_height(item, width);
     return height;
   }
+  // An entry's description in a column `width` wide: the whole one where it fits, else its
+  // short form if it has one; else, in a narrow column, none, and in a wider one the whole
+  // one cut short.
+  const std::string& description_in(const LegendItem& item, double width) {
+    static const std::string kNone;
+    canvas_.use_font(kLegendDescriptionFont);
+    const double room = width - LegendPanel::kTextIndent;
+    if (canvas_.text_width(item.description) <= room) return item.description;
+    if (!item.short_description.empty()) return item.short_description;
+    return width >= kNarrowestDescribedLegend ? item.description : kNone;
+  }
   double item_height(const LegendItem& item, double width) {
     switch (item.kind) {
       case LegendItem::Kind::note: return LegendPanel::note_height(canvas_, item.name, width);
       case LegendItem::Kind::keyed:
-        return LegendPanel::keyed_entry_height(canvas_, item.description, width);
+        return LegendPanel::keyed_entry_height(canvas_, item.description, width, keyed_lines_);
       case LegendItem::Kind::entry: break;
     }
-    return item.description_for(width >= kNarrowestDescribedLegend).empty()
-               ? LegendPanel::kEntryHeight
-               : LegendPanel::kDescribedEntryHeight;
+    return description_in(item, width).empty() ? LegendPanel::kEntryHeight
+                                               : LegendPanel::kDescribedEntryHeight;
   }
 
 
@@ -448,6 +472,14 @@ class ChartPainter {
     numbered_names_.clear();
     unlabelled_curves_.clear();
     std::vector<MarkerGroup> groups = grouped_markers();
+    names_in_groups_ = 0;
+    for (const MarkerGroup& group : groups) {
+      for (const std::size_t i : group.members) {
+        const bool shown =
+            std::find(group.shown.begin(), group.shown.end(), i) != group.shown.end();
+        if (!shown && !chart_.markers[i].name.empty()) ++names_in_groups_;
+      }
+    }
     std::vector<DrawnMarker> drawn = spread_out(groups);
     std::vector<Box> boxes;
     boxes.reserve(drawn.size());
@@ -1150,13 +1182,25 @@ class ChartPainter {
       return LegendItem{std::move(text), {}, {}, {}, LegendItem::Kind::note};
     };
     if (shared_dots_ > 0) {
-      sections.push_back({"Dots",
-                          {note(std::to_string(shared_dots_) +
-                                " grasps lie at the same point as another, one dot for each "
-                                "point")}});
+      // After the outcomes: it says what the dots hide.
+      const bool after = !sections.empty() && sections.front().heading == "Outcome";
+      LegendSection dots{"Dots",
+                         {note(std::to_string(shared_dots_) +
+                               " grasps lie at the same point as another, one dot for each "
+                               "point")}};
+      sections.insert(sections.begin() + (after ? 1 : 0), std::move(dots));
     }
-    if (names_shortened_ == 0 && numbered_names_.empty() && names_left_off_ == 0) return;
+    if (names_shortened_ == 0 && numbered_names_.empty() && names_left_off_ == 0 &&
+        names_in_groups_ == 0) {
+      return;
+    }
     LegendSection names{numbered_names_.empty() ? "Names" : "Names by number", {}};
+    if (names_in_groups_ > 0) {
+      names.items.push_back(note(std::to_string(names_in_groups_) +
+                                 (names_in_groups_ == 1 ? " name" : " names") +
+                                 " not shown: more than " + std::to_string(kMostOnARing) +
+                                 " grasps at one point show one marker per outcome and a count"));
+    }
     if (names_left_off_ > 0) {
       names.items.push_back(note(std::to_string(names_left_off_) +
                                  (names_left_off_ == 1 ? " name" : " names") +
@@ -1280,7 +1324,6 @@ class ChartPainter {
   }
   void fill_panel(LegendPanel& legend, std::span<const LegendSection> sections,
                   double width) {
-    const bool described = width >= kNarrowestDescribedLegend;
     for (const LegendSection& section : sections) {
       // The heading with room for its first entry, or not at all.
       const double first = section.items.empty() ? 0.0 : item_height(section.items.front(), width);
@@ -1292,9 +1335,11 @@ class ChartPainter {
       for (const LegendItem& item : section.items) {
         switch (item.kind) {
           case LegendItem::Kind::note: legend.note(item.name); break;
-          case LegendItem::Kind::keyed: legend.keyed_entry(item.name, item.description); break;
+          case LegendItem::Kind::keyed:
+            legend.keyed_entry(item.name, item.description, keyed_lines_);
+            break;
           case LegendItem::Kind::entry:
-            legend.entry(item.name, item.description_for(described), item.symbol);
+            legend.entry(item.name, description_in(item, width), item.symbol);
             break;
         }
       }
@@ -1325,7 +1370,12 @@ class ChartPainter {
   // False when the legend has no room to list numbered names: names that fit nowhere are
   // left off instead, and counted.
   bool may_number_{true};
+  // The most lines a numbered name takes in the legend.
+  std::size_t keyed_lines_{LegendPanel::kKeyedEntryLines};
   std::size_t names_left_off_{};
+  // Names of grasps in a group too large to spread out, where one marker of each outcome
+  // stands for them all.
+  std::size_t names_in_groups_{};
   // Grasps of a crowd at the same point as another (count_shared_dots).
   std::size_t shared_dots_{};
 };

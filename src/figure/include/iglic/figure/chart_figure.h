@@ -30,6 +30,9 @@ inline constexpr std::size_t kMaxLabelledMarkers = 30;
 inline constexpr std::size_t kMaxSmallMarkers = 2000;
 /// Distinct ratios among the grasps up to which each grasp's own curve C is drawn.
 inline constexpr std::size_t kMaxGraspCurves = 6;
+/// A name longer than this many characters is shown cut to it, ending in an ellipsis: a
+/// figure has no room for more, and placing a label costs time that grows with its length.
+inline constexpr std::size_t kLongestShownName = 200;
 /// Grasps outside the chart named in the chart's note; the rest are counted.
 inline constexpr std::size_t kMaxListedSlides = 8;
 
@@ -137,7 +140,8 @@ struct ChartOptions {
 class ChartBuilder {
  public:
   /// Classifies `grasp` and adds it. Precondition: grasp_configuration_error(grasp) is
-  /// empty. An empty name reads as "grasp N" (N counting from 1 in input order).
+  /// empty. A name that is empty or only white space reads as "grasp N" (N counting from 1
+  /// in input order); a longer one than kLongestShownName characters is cut to it.
   void add_grasp(const std::string& name, const GraspConfiguration& grasp);
 
   /// The distinct ratios of the grasps inside the chart so far, in order of appearance;
