@@ -213,3 +213,33 @@ TEST(ChartBuilder, NamesAndTitleArePrintable) {
 
 }  // namespace
 }  // namespace iglic::figure
+
+namespace iglic::figure {
+namespace {
+
+// A ratio given twice in the family is one curve, in the order first given.
+TEST(ChartBuilder, ARatioGivenTwiceIsOneCurve) {
+  ChartOptions options;
+  options.ratios = {0.5, 0.5, -1, 0.5, -1};
+  const Chart chart = ChartBuilder().finish(options);
+  ASSERT_EQ(chart.family.size(), 2U);
+  EXPECT_EQ(chart.family[0].ratio, 0.5);
+  EXPECT_EQ(chart.family[1].ratio, -1);
+}
+
+// A name of only white space reads as "grasp N", as an empty one does; a very long name
+// is cut to kLongestShownName characters and ends in an ellipsis.
+TEST(ChartBuilder, BlankNamesAreNumberedAndLongNamesCut) {
+  ChartBuilder builder;
+  builder.add_grasp(" \t ", {kPi, 0.0, 0.0, -0.5});
+  builder.add_grasp("  padded  ", {kPi, 0.1, 0.0, -0.5});
+  builder.add_grasp(std::string(1000, 'x'), {kPi, 0.2, 0.0, -0.5});
+  const Chart chart = std::move(builder).finish({});
+  ASSERT_EQ(chart.markers.size(), 3U);
+  EXPECT_EQ(chart.markers[0].name, "grasp 1");
+  EXPECT_EQ(chart.markers[1].name, "padded");
+  EXPECT_EQ(chart.markers[2].name, std::string(kLongestShownName, 'x') + "\u2026");
+}
+
+}  // namespace
+}  // namespace iglic::figure

@@ -136,6 +136,21 @@ TEST_F(CanvasTest, FittedTextFitsAndCutsWholeCharacters) {
   }
 }
 
+// Text cut in the middle keeps its end, which tells apart names that share a long
+// beginning, and fits.
+TEST_F(CanvasTest, FittedInTheMiddleKeepsTheEnd) {
+  canvas_.use_font(kLegendFont);
+  const std::string text = "Experiment 2026-12-17 UR5 arm with gripper, approach from above, trial 07";
+  EXPECT_EQ(canvas_.fitted_in_middle(text, 1000), text);
+  for (const double width : {120.0, 200.0, 300.0}) {
+    const std::string cut = canvas_.fitted_in_middle(text, width);
+    EXPECT_LE(canvas_.text_width(cut), width) << cut;
+    EXPECT_NE(cut.find("\u2026"), std::string::npos) << cut;
+    EXPECT_EQ(cut.substr(cut.size() - 8), "trial 07") << cut;
+    EXPECT_EQ(cut.substr(0, 5), "Exper") << cut;
+  }
+}
+
 // Aligned text sits with its left end, centre or right end at x, and its box holds the
 // baseline between the font's ascent and descent.
 TEST_F(CanvasTest, AlignedTextAndItsBox) {

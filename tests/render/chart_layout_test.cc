@@ -280,6 +280,28 @@ TEST(ChartLayout, EveryGraspsCurveIsLabelledOrNamedInTheLegend) {
   }
 }
 
+// Twelve scattered grasps whose long names share a long beginning: none can be cut short
+// and stay distinct, so they are numbered and listed, none left off, each listed name
+// keeping the end that tells it apart.
+TEST(ChartLayout, NamesSharingALongBeginningAreNumberedNotLeftOff) {
+  figure::ChartBuilder builder;
+  const std::string prefix =
+      "Experiment 2026-12-17 UR5 arm with Robotiq gripper, object 7, approach from above, ";
+  for (int i = 1; i <= 12; ++i) {
+    builder.add_grasp(prefix + "trial " + std::to_string(i),
+                      {kPi - 1.2 + 0.2 * i, -1.3 + 0.21 * i, -0.4, -0.5});
+  }
+  const Drawn drawn = draw(std::move(builder).finish({}), {800, 600});
+  const std::vector<std::string>& headings = drawn.report.headings;
+  EXPECT_NE(std::find(headings.begin(), headings.end(), "Names by number"), headings.end());
+  std::size_t listed = 0;
+  for (const std::string& entry : drawn.report.shown) {
+    EXPECT_EQ(entry.find("left off"), std::string::npos) << entry;
+    listed += entry.rfind(prefix, 0) == 0;
+  }
+  EXPECT_EQ(listed, 12U);
+}
+
 // A curve that lies along an edge, unseen, gets a note saying so.
 TEST(ChartLayout, CurveAlongAnEdgeGetsANote) {
   figure::ChartOptions options;
