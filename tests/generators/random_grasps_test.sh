@@ -8,6 +8,9 @@
 # 3. At both ends of awk's rand(), [0, 1), every row is still valid: run with an awk whose
 #    rand() is 0, then just below 1. Negating rand() wrote tg_ratio -0 at its low end.
 # 4. With a RATIO, every row has that ratio and the same angles and tg_ratio as without.
+# 5. A count that is not a whole number, or a ratio that is not a number, is refused with
+#    exit status 1, the reason and the usage on standard error and nothing on standard
+#    output, and promptly: awk compared a count of "x" as a string and never ended.
 #
 # Usage: tests/generators/random_grasps_test.sh IGLIC_BINARY
 set -euo pipefail
@@ -47,6 +50,33 @@ other=$(awk -F, 'NR > 1 && $3 + 0 != -0.6 { print NR }' "$scratch/one-ratio.csv"
 [ "$(cut -d, -f1,2,4 "$scratch/one-ratio.csv")" = "$(cut -d, -f1,2,4 "$scratch/any-ratio.csv")" ] ||
   fail "RATIO changed the angles or tg_ratio"
 
+# 5.
+usage="usage: scripts/random-grasps.sh N [RATIO] (N a whole number, RATIO a number)"
+refusals=(
+  'x|random-grasps.sh: N: "x" is not a whole number'
+  '1.5|random-grasps.sh: N: "1.5" is not a whole number'
+  '-3|random-grasps.sh: N: "-3" is not a whole number'
+  '2 abc|random-grasps.sh: RATIO: "abc" is not a number'
+  '2 0.5x|random-grasps.sh: RATIO: "0.5x" is not a number'
+  '|random-grasps.sh: give a count N and at most a RATIO'
+  '2 0.5 7|random-grasps.sh: give a count N and at most a RATIO'
+)
+for refusal in "${refusals[@]}"; do
+  read -r -a arguments <<< "${refusal%%|*}"
+  status=0
+  timeout 10 "$generator" "${arguments[@]}" > "$scratch/out" 2> "$scratch/err" || status=$?
+  expected="${refusal#*|}"$'\n'"$usage"
+  [ "$status" -eq 1 ] || fail "arguments \"${refusal%%|*}\" exited with status $status, not 1"
+  [ "$(cat "$scratch/err")" = "$expected" ] ||
+    fail "arguments \"${refusal%%|*}\" said: $(cat "$scratch/err")"
+  [ ! -s "$scratch/out" ] || fail "arguments \"${refusal%%|*}\" wrote to standard output"
+done
+for accepted in "3 -0.6" "3 +2" "3 .5" "3 1e-3" "0"; do
+  read -r -a arguments <<< "$accepted"
+  "$generator" "${arguments[@]}" > /dev/null 2> "$scratch/err" ||
+    fail "arguments \"$accepted\" were refused: $(cat "$scratch/err")"
+done
+
 # An awk whose rand() always returns one value, in a directory put first on PATH.
 real_awk=$(command -v awk)
 for value in 0 0.99999999999999989; do
@@ -65,4 +95,5 @@ WRAPPER
 done
 
 if [ "$failures" -gt 0 ]; then exit 1; fi
-echo "random-grasps: $rows rows and both ends of rand() classify with exit status 0"
+echo "random-grasps: $rows rows and both ends of rand() classify with exit status 0; bad" \
+  "arguments are refused"
