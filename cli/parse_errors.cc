@@ -1,5 +1,6 @@
 #include "parse_errors.h"
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -37,10 +38,26 @@ const CLI::Option* option_named_in(const CLI::App& app, std::string_view text) {
   return nullptr;
 }
 
-// The first argument `app` could not place, as the user wrote it.
-std::string first_unplaced(const CLI::App& app) {
-  const std::vector<std::string> remaining = app.remaining();
-  return remaining.empty() ? std::string() : remaining.front();
+// An argument that `app` could not place, as the user wrote it.
+struct Unplaced {
+  std::string argument{};
+  bool operand{false};  ///< After "--": never an option, whatever its first character.
+};
+
+// The first argument `app` could not place: a subcommand's "--", which ends its options,
+// is kept by CLI11 among them, and what follows it is an operand. Before the subcommand
+// "--" means nothing (CLI11 would take the subcommand after it only halfway), so there it
+// is the argument not understood.
+std::optional<Unplaced> first_unplaced(const CLI::App& app) {
+  bool after_separator = false;
+  for (const std::string& argument : app.remaining()) {
+    if (argument == "--" && !after_separator && app.get_parent() != nullptr) {
+      after_separator = true;
+      continue;
+    }
+    return Unplaced{argument, after_separator};
+  }
+  return std::nullopt;
 }
 
 std::string subcommand_list(const CLI::App& top) {
@@ -51,9 +68,13 @@ std::string subcommand_list(const CLI::App& top) {
   return choice_text(names);
 }
 
-std::string unplaced_argument(const std::string& argument, const CLI::App& app,
+std::string unplaced_argument(const Unplaced& unplaced, const CLI::App& app,
                               const CLI::App& top) {
-  const bool option = argument.size() > 1 && argument.front() == '-';
+  const std::string& argument = unplaced.argument;
+  const bool option = !unplaced.operand && argument.size() > 1 && argument.front() == '-';
+  if (&app == &top && argument == "--") {
+    return "unexpected argument \"--\" before the subcommand; see iglic --help";
+  }
   if (&app == &top && !option) {
     return "unknown subcommand " + io::quote_for_message(argument) + " (" + subcommand_list(top) +
            "); see iglic --help";
@@ -94,14 +115,23 @@ std::string describe_parse_error(const CLI::App* app, const CLI::Error& error) {
   const std::string text = error.what();
   std::string message;
   if (dynamic_cast<const CLI::RequiredError*>(&error) != nullptr) {
-    // Before a subcommand, CLI11 says one is required even where the argument it stopped
-    // at was an unknown subcommand or option.
-    const std::string unplaced = first_unplaced(top);
-    message = &parsed == &top && !unplaced.empty() ? unplaced_argument(unplaced, top, top)
-                                                  : missing_required(parsed, top);
+    // CLI11 checks what is required before what is left over: it says a subcommand is
+    // required where the argument it stopped at was an unknown subcommand or option, and a
+    // positional is missing where an unknown option came first ("iglic plot --bogus").
+    // What was not understood is named first, in the order it was written.
+    if (const std::optional<Unplaced> unplaced = first_unplaced(top)) {
+      message = unplaced_argument(*unplaced, top, top);
+    } else if (const std::optional<Unplaced> in_subcommand = first_unplaced(parsed)) {
+      message = unplaced_argument(*in_subcommand, parsed, top);
+    } else {
+      message = missing_required(parsed, top);
+    }
   } else if (dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr) {
-    const CLI::App& holder = first_unplaced(parsed).empty() ? top : parsed;
-    message = unplaced_argument(first_unplaced(holder), holder, top);
+    const std::optional<Unplaced> in_subcommand = first_unplaced(parsed);
+    const CLI::App& holder = in_subcommand ? parsed : top;
+    message = unplaced_argument(in_subcommand ? *in_subcommand
+                                              : first_unplaced(top).value_or(Unplaced{}),
+                                holder, top);
   } else if (dynamic_cast<const CLI::ArgumentMismatch*>(&error) != nullptr) {
     const CLI::Option* option = option_named_in(parsed, text);
     if (option == nullptr) {

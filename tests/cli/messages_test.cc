@@ -70,6 +70,21 @@ TEST(ParseErrors, EverySubcommandWordsCli11sErrorsAsItsOwn) {
   });
 }
 
+// An unknown option in a subcommand is named, even where a positional is missing too: CLI11
+// checks what is required first, which said "GRASPS is missing" for `iglic plot --bogus`.
+TEST(ParseErrors, UnknownOptionIsNamedBeforeAMissingPositional) {
+  expect_messages({
+      {{"plot", "--bogus"}, 1, "iglic: plot: unknown option \"--bogus\"; see iglic plot --help\n"},
+      {{"plot", "-V"}, 1, "iglic: plot: unknown option \"-V\"; see iglic plot --help\n"},
+      {{"analyze", "--bogus"}, 1,
+       "iglic: analyze: unknown option \"--bogus\"; see iglic analyze --help\n"},
+      {{"draw", "--bogus"}, 1, "iglic: draw: unknown option \"--bogus\"; see iglic draw --help\n"},
+      {{"draw", "--no-chart", "-q"}, 1,
+       "iglic: draw: unknown option \"-q\"; see iglic draw --help\n"},
+      {{"--bogus", "plot"}, 1, "iglic: unknown option \"--bogus\"; see iglic --help\n"},
+  });
+}
+
 // Refused values are quoted, the accepted ones listed, and numbers written as people do.
 TEST(ParseErrors, RefusedValuesNameWhatIsAccepted) {
   expect_messages({
