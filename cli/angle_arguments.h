@@ -11,7 +11,8 @@
 namespace iglic::cli {
 
 /// argv with each `OPTION VALUE` pair, where OPTION is one of `options` and VALUE starts
-/// with '-', joined into `OPTION=VALUE`. argv[0] is kept as it is.
+/// with '-', joined into `OPTION=VALUE`, up to a "--", after which every argument is an
+/// operand and kept as it is. argv[0] is kept as it is.
 std::vector<std::string> join_negative_values(int argc, const char* const* argv,
                                               std::span<const std::string_view> options);
 

@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
 
     std::vector<std::string_view> negative_value_options;
     for (const iglic::cli::Subcommand& subcommand : subcommands) {
+      iglic::cli::collect_unexpected_arguments(*subcommand.command);
       negative_value_options.insert(negative_value_options.end(),
                                     subcommand.negative_value_options.begin(),
                                     subcommand.negative_value_options.end());
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> reversed(arguments.rbegin(), arguments.rend() - 1);
     try {
       app.parse(reversed);
+      iglic::cli::refuse_unexpected_arguments(app);
     } catch (const CLI::ParseError& error) {
       const int code = app.exit(error);
       return code == 0 ? iglic::cli::kSuccess : iglic::cli::kUsageError;

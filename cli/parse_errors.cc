@@ -1,5 +1,6 @@
 #include "parse_errors.h"
 
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -38,6 +39,9 @@ const CLI::Option* option_named_in(const CLI::App& app, std::string_view text) {
   return nullptr;
 }
 
+// The hidden positional of collect_unexpected_arguments.
+constexpr const char* kUnexpectedArguments = "UNEXPECTED";
+
 // An argument that `app` could not place, as the user wrote it.
 struct Unplaced {
   std::string argument{};
@@ -56,6 +60,10 @@ std::optional<Unplaced> first_unplaced(const CLI::App& app) {
       continue;
     }
     return Unplaced{argument, after_separator};
+  }
+  if (const CLI::Option* unexpected = app.get_option_no_throw(kUnexpectedArguments);
+      unexpected != nullptr && unexpected->count() > 0) {
+    return Unplaced{unexpected->results().front(), true};
   }
   return std::nullopt;
 }
@@ -107,7 +115,56 @@ std::string as_ours(std::string text) {
   return text;
 }
 
+// CLI11's help without a trace of a hidden positional: CLI11 writes it in the usage line
+// as "[...]", and ends the groups of options with a blank line for its group "".
+class VisiblePositionalsFormatter : public CLI::Formatter {
+ public:
+  // CLI::Formatter::make_help, with the groups' last blank line taken off.
+  std::string make_help(const CLI::App* app, std::string name,
+                        CLI::AppFormatMode mode) const override {
+    std::string groups = make_groups(app, mode);
+    if (groups.size() >= 2 && groups.compare(groups.size() - 2, 2, "\n\n") == 0) {
+      groups.pop_back();
+    }
+    return make_description(app) + make_usage(app, name) + make_positionals(app) + groups +
+           make_subcommands(app, mode) + "\n" + make_footer(app);
+  }
+
+  std::string make_usage(const CLI::App* app, std::string name) const override {
+    std::string usage = "Usage: " + name;
+    if (!app->get_options([](const CLI::Option* option) { return option->nonpositional(); })
+             .empty()) {
+      usage += " [OPTIONS]";
+    }
+    for (const CLI::Option* positional : app->get_options([](const CLI::Option* option) {
+           return option->get_positional() && !option->get_group().empty();
+         })) {
+      usage += " " + make_option_usage(positional);
+    }
+    return usage + "\n";
+  }
+};
+
 }  // namespace
+
+void collect_unexpected_arguments(CLI::App& command) {
+  // At least one item, so that CLI11 counts it as a positional still to fill: it then keeps
+  // "--" and what follows in this command. Without a group it is left out of --help.
+  command.add_option(kUnexpectedArguments)
+      ->expected(1, CLI::detail::expected_max_vector_size)
+      ->allow_extra_args(true)
+      ->group("");
+  command.formatter(std::make_shared<VisiblePositionalsFormatter>());
+}
+
+void refuse_unexpected_arguments(const CLI::App& app) {
+  for (const CLI::App* subcommand : app.get_subcommands()) {
+    const CLI::Option* unexpected = subcommand->get_option_no_throw(kUnexpectedArguments);
+    if (unexpected != nullptr && unexpected->count() > 0) {
+      throw CLI::ExtrasError(subcommand->get_name(), unexpected->results());
+    }
+  }
+}
 
 std::string describe_parse_error(const CLI::App* app, const CLI::Error& error) {
   const CLI::App& top = *app;

@@ -85,6 +85,50 @@ TEST(ParseErrors, UnknownOptionIsNamedBeforeAMissingPositional) {
   });
 }
 
+// "--" ends a subcommand's options, as POSIX has it: what follows is an operand (a file
+// named "-x.csv"), and an operand the subcommand has no place for is named as its own, not
+// taken for a subcommand or a top-level option. Before the subcommand it means nothing.
+TEST(ParseErrors, DoubleDashEndsASubcommandsOptions) {
+  expect_messages({
+      {{"classify", "--", "x"}, 1,
+       "iglic: classify: unexpected argument \"x\"; see iglic classify --help\n"},
+      {{"chart", "--", "x"}, 1,
+       "iglic: chart: unexpected argument \"x\"; see iglic chart --help\n"},
+      {{"classify", "--", "--psi1", "pi"}, 1,
+       "iglic: classify: unexpected argument \"--psi1\"; see iglic classify --help\n"},
+      {{"classify", "--psi1", "pi", "--", "--psi2", "-pi/4"}, 1,
+       "iglic: classify: unexpected argument \"--psi2\"; see iglic classify --help\n"},
+      {{"plot", "--", "samples/paper-grasps.csv", "-o", "p.png"}, 1,
+       "iglic: plot: unexpected argument \"-o\"; see iglic plot --help\n"},
+      {{"plot", "samples/paper-grasps.csv", "--", "y.csv"}, 1,
+       "iglic: plot: unexpected argument \"y.csv\"; see iglic plot --help\n"},
+      {{"analyze", "--", "a.json", "-b"}, 1,
+       "iglic: analyze: unexpected argument \"-b\"; see iglic analyze --help\n"},
+      {{"plot", "--"}, 1, "iglic: plot: GRASPS is missing; see iglic plot --help\n"},
+      {{"--", "classify"}, 1,
+       "iglic: unexpected argument \"--\" before the subcommand; see iglic --help\n"},
+  });
+
+  // A file whose name starts with '-' is read after "--", by every command that reads one.
+  const std::string directory = make_scratch_directory("DoubleDash");
+  write_file(directory + "/-grasps.csv", read_file(source_root() + "/samples/paper-grasps.csv"));
+  write_file(directory + "/-block.json",
+             read_file(source_root() + "/samples/objects-block.json"));
+  const std::vector<std::vector<std::string>> accepted{
+      {"plot", "-o", "p.png", "--", "-grasps.csv"},
+      {"analyze", "--format", "csv", "--", "-block.json"},
+      {"draw", "-o", "d.svg", "--", "-block.json"},
+      {"chart", "-o", "c.svg", "--"},
+  };
+  for (const std::vector<std::string>& arguments : accepted) {
+    const ProcessResult result = run_iglic(arguments, {}, directory);
+    EXPECT_EQ(result.exit_status, 0) << arguments.front() << ": " << result.standard_error;
+    EXPECT_EQ(result.standard_error, "") << arguments.front();
+  }
+  EXPECT_EQ(read_file(directory + "/p.png").substr(1, 3), "PNG");
+  EXPECT_EQ(read_file(directory + "/d.svg").rfind("<?xml", 0), 0u);
+}
+
 // Refused values are quoted, the accepted ones listed, and numbers written as people do.
 TEST(ParseErrors, RefusedValuesNameWhatIsAccepted) {
   expect_messages({
@@ -228,6 +272,9 @@ TEST(Help, ShowsCleanTypesRangesAndDefaults) {
   }
   const ProcessResult plot = run_iglic({"plot", "--help"});
   const std::string& text = plot.standard_output;
+  // The usage line names the positionals a person gives, and nothing else.
+  EXPECT_NE(text.find("\nUsage: iglic plot [OPTIONS] GRASPS\n"), std::string::npos) << text;
+  EXPECT_EQ(text.find("\n\n\n"), std::string::npos) << text;
   EXPECT_NE(text.find("  --width SIZE                Page width: pixels for PNG, points for "
                       "SVG/PDF; 300 to 10000 (default 800)\n"),
             std::string::npos)
@@ -239,6 +286,9 @@ TEST(Help, ShowsCleanTypesRangesAndDefaults) {
   EXPECT_NE(text.find("  --input-format FORMAT       csv, jsonl or json: "), std::string::npos);
   EXPECT_NE(text.find("  GRASPS REQUIRED             "), std::string::npos);
   const ProcessResult classify = run_iglic({"classify", "--help"});
+  EXPECT_NE(classify.standard_output.find("\nUsage: iglic classify [OPTIONS]\n"),
+            std::string::npos)
+      << classify.standard_output;
   EXPECT_NE(classify.standard_output.find("  -f,--format FORMAT          text, csv, jsonl or "
                                           "json: the output format (default: text for one"),
             std::string::npos)
