@@ -27,10 +27,35 @@ void warn_about_unused_scale(const ImageOutputOptions& options, render::ImageFor
   }
 }
 
+// Refuses a PNG whose pixels, --scale applied, fall outside what the figure can show
+// legibly or Cairo can draw (its image surfaces stop at 32767 pixels a side); the page
+// options alone are checked by CLI11 and are always within both at scale 1.
+bool png_size_is_drawable(const ImageOutputOptions& options) {
+  const double scale = options.scale.value_or(kDefaultScale);
+  const int width = render::device_pixels(options.width, scale);
+  const int height = render::device_pixels(options.height, scale);
+  const std::string made = "--scale " + rounded_number(scale, 7) + " makes a " +
+                           std::to_string(width) + " x " + std::to_string(height) +
+                           " pixel PNG; ";
+  if (width > render::kLargestPngSide || height > render::kLargestPngSide) {
+    print_error(made + "the largest is " + std::to_string(render::kLargestPngSide) +
+                " pixels a side");
+    return false;
+  }
+  if (width < options.smallest_width || height < options.smallest_height) {
+    print_error(made + "the smallest legible is " + rounded_number(options.smallest_width, 7) +
+                " x " + rounded_number(options.smallest_height, 7) + " pixels");
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void add_image_output_options(CLI::App& command, ImageOutputOptions& options,
                               double smallest_width, double smallest_height) {
+  options.smallest_width = smallest_width;
+  options.smallest_height = smallest_height;
   command.add_option("-o,--output", options.output,
                      "Write the image to FILE (.png, .svg or .pdf; - for standard output), "
                      "replacing it only when complete")
@@ -53,8 +78,11 @@ void add_image_output_options(CLI::App& command, ImageOutputOptions& options,
       ->check(number_from(smallest_height, render::kLargestPage))
       ->type_name("SIZE");
   command.add_option("--scale", options.scale,
-                     "PNG only: device pixels per pixel, e.g. 2 for a high-DPI display (SVG and "
-                     "PDF ignore it, with a warning); " +
+                     "PNG only: device pixels per pixel, e.g. 2 for a high-DPI display, as long "
+                     "as the PNG stays from " + rounded_number(smallest_width, 7) + " x " +
+                         rounded_number(smallest_height, 7) + " to " +
+                         std::to_string(render::kLargestPngSide) +
+                         " pixels a side (SVG and PDF ignore it, with a warning); " +
                          range_text(kSmallestScale, kLargestScale) + " (default " +
                          rounded_number(kDefaultScale, 7) + ")")
       ->check(number_from(kSmallestScale, kLargestScale))
@@ -70,24 +98,28 @@ std::optional<ImageDestination> image_destination(const ImageOutputOptions& opti
   if (!options.output) {
     destination.path =
         default_stem + "." + std::string(render::image_format_name(destination.format));
-    warn_about_unused_scale(options, destination.format);
-    return destination;
+  } else {
+    destination.path = *options.output;
+    const std::optional<render::ImageFormat> named_by_path =
+        destination.path == "-" ? std::nullopt
+                                : render::image_format_from_path(destination.path);
+    if (options.format && named_by_path && *named_by_path != destination.format) {
+      // Writing PDF bytes into x.svg would leave a file that no viewer opens as its name
+      // says.
+      print_error("-o " + destination.path + " names " +
+                  std::string(render::image_format_name(*named_by_path)) +
+                  " output, but --format is " + *options.format +
+                  ": drop --format or change the file's extension");
+      return std::nullopt;
+    }
+    if (!options.format && named_by_path) destination.format = *named_by_path;
+    if (!options.format && !named_by_path && destination.path != "-") {
+      print_error("cannot tell the image format of " + destination.path +
+                  " from its extension (.png, .svg, .pdf): give --format");
+      return std::nullopt;
+    }
   }
-  destination.path = *options.output;
-  const std::optional<render::ImageFormat> named_by_path =
-      destination.path == "-" ? std::nullopt : render::image_format_from_path(destination.path);
-  if (options.format && named_by_path && *named_by_path != destination.format) {
-    // Writing PDF bytes into x.svg would leave a file that no viewer opens as its name says.
-    print_error("-o " + destination.path + " names " +
-                std::string(render::image_format_name(*named_by_path)) +
-                " output, but --format is " + *options.format +
-                ": drop --format or change the file's extension");
-    return std::nullopt;
-  }
-  if (!options.format && named_by_path) destination.format = *named_by_path;
-  if (!options.format && !named_by_path && destination.path != "-") {
-    print_error("cannot tell the image format of " + destination.path +
-                " from its extension (.png, .svg, .pdf): give --format");
+  if (destination.format == render::ImageFormat::png && !png_size_is_drawable(options)) {
     return std::nullopt;
   }
   warn_about_unused_scale(options, destination.format);

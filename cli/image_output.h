@@ -22,10 +22,15 @@ struct ImageOutputOptions {
   double width{800};                    ///< Pixels for PNG, points for SVG and PDF.
   double height{600};
   std::optional<double> scale{};        ///< PNG device pixels per pixel; 1 unless given.
+  /// The figure's smallest legible page, in pixels for PNG and points for SVG and PDF: a
+  /// PNG's pixels, --scale applied, may be no fewer either (add_image_output_options).
+  double smallest_width{render::kSmallestPage};
+  double smallest_height{render::kSmallestPage};
 };
 
 /// Adds -o, -f, --width, --height and --scale to `command`; the page may be no smaller
-/// than `smallest_width` by `smallest_height` (a figure's smallest legible page).
+/// than `smallest_width` by `smallest_height` (a figure's smallest legible page), nor a
+/// PNG with --scale applied, which is also no larger than render::kLargestPngSide a side.
 void add_image_output_options(CLI::App& command, ImageOutputOptions& options,
                               double smallest_width = render::kSmallestPage,
                               double smallest_height = render::kSmallestPage);
@@ -38,8 +43,9 @@ struct ImageDestination {
 
 /// The destination for `options`, `default_stem` + the format's extension when no -o is
 /// given; empty (after saying why on standard error) for a usage error: an -o whose
-/// extension is not an image format's without --format, or one that names another format
-/// than --format. Warns that --scale is ignored for SVG and PDF.
+/// extension is not an image format's without --format, one that names another format
+/// than --format, or a PNG that --scale makes smaller than the figure's smallest page or
+/// larger than Cairo can draw. Warns that --scale is ignored for SVG and PDF.
 std::optional<ImageDestination> image_destination(const ImageOutputOptions& options,
                                                   const std::string& default_stem);
 

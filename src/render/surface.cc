@@ -122,11 +122,11 @@ PageLayout draw_on(cairo_surface_t* surface, double scale, const Painter& paint,
   return layout;
 }
 
+}  // namespace
+
 int device_pixels(double size, double scale) {
   return static_cast<int>(std::lround(size * scale));
 }
-
-}  // namespace
 
 double PageLayout::x_of(double x) const {
   return frame.x0 + (x - window.x0) / (window.x1 - window.x0) * (frame.x1 - frame.x0);

@@ -222,6 +222,54 @@ TEST(ImageMessages, ScaleForVectorOutputIsAWarning) {
   });
 }
 
+// A PNG's pixels, --scale applied, must be ones Cairo can draw (32767 a side) and no fewer
+// than the figure's smallest legible page (the chart 300 x 200, the grasp diagram
+// 200 x 200): refused before any drawing, with status 1, where Cairo failed with 70 or a
+// 75 x 50 chart was written. SVG and PDF, which --scale leaves alone, are drawn.
+TEST(ImageMessages, ScaleThatMakesAPngTooLargeOrTooSmallIsRefused) {
+  const std::string directory = make_scratch_directory("ScaleLimits");
+  const std::string png = directory + "/x.png";
+  write_file(png, "old");
+  const std::string too_large =
+      "iglic: --scale 8 makes a 32800 x 1600 pixel PNG; the largest is 32767 pixels a side\n";
+  expect_messages({
+      {{"chart", "--width", "4100", "--height", "200", "--scale", "8", "-o", png}, 1, too_large},
+      {{"plot", "samples/paper-grasps.csv", "--width", "4100", "--height", "200", "--scale", "8",
+        "-o", png},
+       1, too_large},
+      {{"draw", "samples/objects-block.json", "--width", "4100", "--height", "200", "--scale",
+        "8", "-o", png},
+       1, too_large},
+      {{"chart", "--width", "300", "--height", "4096", "--scale", "8", "-o", png}, 1,
+       "iglic: --scale 8 makes a 2400 x 32768 pixel PNG; the largest is 32767 pixels a side\n"},
+      {{"plot", "samples/paper-grasps.csv", "--width", "300", "--height", "200", "--scale",
+        "0.25", "-o", png},
+       1,
+       "iglic: --scale 0.25 makes a 75 x 50 pixel PNG; the smallest legible is 300 x 200 "
+       "pixels\n"},
+      {{"chart", "--scale", "0.37", "-o", png}, 1,
+       "iglic: --scale 0.37 makes a 296 x 222 pixel PNG; the smallest legible is 300 x 200 "
+       "pixels\n"},
+      {{"draw", "samples/objects-block.json", "--width", "300", "--height", "300", "--scale",
+        "0.5", "-o", png},
+       1,
+       "iglic: --scale 0.5 makes a 150 x 150 pixel PNG; the smallest legible is 200 x 200 "
+       "pixels\n"},
+  });
+  EXPECT_EQ(read_file(png), "old");
+
+  expect_messages({
+      {{"chart", "--scale", "0.375", "-o", png}, 0, ""},
+      {{"draw", "samples/objects-block.json", "--width", "400", "--height", "400", "--scale",
+        "0.5", "-o", directory + "/d.png"},
+       0, ""},
+      {{"chart", "--width", "4100", "--height", "200", "--scale", "8", "-o",
+        directory + "/c.svg"},
+       0, "iglic: warning: --scale applies to PNG only; ignored for svg output\n"},
+  });
+  EXPECT_EQ(read_file(png).substr(1, 3), "PNG");
+}
+
 // --format and -o's extension must agree: a PDF is never written into x.svg.
 TEST(ImageMessages, FormatThatContradictsTheExtensionIsRefused) {
   const std::string directory = make_scratch_directory("FormatContradiction");

@@ -35,6 +35,13 @@ struct PageOptions {
 inline constexpr double kSmallestPage = 200;
 inline constexpr double kLargestPage = 10000;
 
+/// The longest side of a PNG, in device pixels: Cairo makes no larger image surface.
+inline constexpr int kLargestPngSide = 32767;
+
+/// The device pixels of a PNG side `size` units long at `scale` pixels per unit, as
+/// render_page makes it.
+int device_pixels(double size, double scale);
+
 /// An axis-aligned box, x0 <= x1 and y0 <= y1: in page units with y down unless it says
 /// otherwise.
 struct Box {
