@@ -39,10 +39,14 @@ class ChartingVisitor : public io::GraspVisitor {
       : builder_(builder), keep_going_(keep_going) {}
 
   bool on_grasp(const io::GraspInput& input) override {
-    ++records_;
-    const bool named = input.name && !input.name->empty();
-    builder_.add_grasp(named ? *input.name : "grasp " + std::to_string(records_), input.grasp);
+    builder_.add_grasp(name_of_next_record(input.name.value_or("")), input.grasp);
     return true;
+  }
+  /// Counts one more good record, whether or not it goes on the chart, and gives the name
+  /// the chart shows for it: `name`, or "grasp N" where it is empty.
+  std::string name_of_next_record(const std::string& name) {
+    ++records_;
+    return name.empty() ? "grasp " + std::to_string(records_) : name;
   }
   bool on_record_error(const io::RecordError& error) override {
     ++records_;
@@ -62,9 +66,11 @@ class ChartingVisitor : public io::GraspVisitor {
   std::size_t records_{0};
 };
 
-// Puts each two-finger object's grasp on the chart, named after its object. What the
-// chart cannot show is passed over with a warning: three fingers or more (analyze answers
-// those exactly) and two fingers that do not oppose. Bad objects are bad records.
+// Puts each two-finger object's grasp on the chart, named after its object, or "grasp N"
+// for an unnamed one, N its number among all the input's records as for grasps. What the
+// chart cannot show is passed over with a warning, and still counted: three fingers or
+// more (analyze answers those exactly) and two fingers that do not oppose. Bad objects are
+// bad records.
 class ObjectChartingVisitor : public io::ObjectVisitor {
  public:
   ObjectChartingVisitor(figure::ChartBuilder& builder, ChartingVisitor& records)
@@ -78,6 +84,7 @@ class ObjectChartingVisitor : public io::ObjectVisitor {
       return records_.on_record_error(record_error);
     }
     const PlacedObject& placed_object = std::get<PlacedObject>(placed);
+    const std::string shown_name = records_.name_of_next_record(object.name);
     const std::string label =
         std::string(place) + (object.name.empty() ? "" : " (" + object.name + ")");
     if (placed_object.fingers.size() != 2) {
@@ -91,7 +98,7 @@ class ObjectChartingVisitor : public io::ObjectVisitor {
       print_warning(label + ": " + describe(*reason) + "; it has no point on the chart");
       return true;
     }
-    builder_.add_grasp(object.name, std::get<TwoFingerGrasp>(analysis).configuration);
+    builder_.add_grasp(shown_name, std::get<TwoFingerGrasp>(analysis).configuration);
     return true;
   }
   bool on_record_error(const io::RecordError& error) override {

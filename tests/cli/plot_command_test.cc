@@ -147,6 +147,37 @@ TEST(Plot, ChartAndMessagesNumberGraspsAlike) {
   EXPECT_FALSE(contains(text, "grasp 2")) << text;
 }
 
+// Unnamed objects are numbered as unnamed grasps are, among all the input's records: an
+// object left off the chart (three fingers) and a bad one still count, so the good third
+// object is "grasp 3" on the chart, the record the messages place on line 3.
+TEST(Plot, ChartNumbersUnnamedObjectsAmongAllRecords) {
+  const std::string directory = make_scratch_directory("PlotNumbersObjects");
+  const std::string input = directory + "/o.jsonl";
+  write_file(input,
+             "{\"polygon\": [[0, 0], [3, 0], [3, 2], [0, 2]], \"cg\": [1.5, 1], \"fingers\": "
+             "[{\"edge\": 1, \"at\": 0.25}, {\"point\": [0, 0.5]}, {\"edge\": 2, \"at\": 0.5}]}\n"
+             "{\"polygon\": [[0, 0], [3, 0], [3, 2]], \"cg\": [9, 9], \"fingers\": "
+             "[{\"edge\": 1, \"at\": 0.25}, {\"point\": [0, 0.5]}]}\n"
+             "{\"polygon\": [[0, 0], [4, 0], [4, 5], [2, 5], [0, 3]], \"cg\": [2, 2], "
+             "\"fingers\": [{\"point\": [4, 4.242640687119286]}, {\"edge\": 3, \"at\": 0.75}]}\n");
+  const std::string path = directory + "/o.pdf";
+  const ProcessResult result =
+      run_iglic({"plot", input, "--objects", "--keep-going", "-o", path});
+  EXPECT_EQ(result.exit_status, 2);
+  EXPECT_EQ(result.standard_error,
+            "iglic: warning: " + input +
+                ":1: $: 3 fingers: the chart shows two-finger grasps, so it is left off (iglic "
+                "analyze answers it exactly)\n"
+                "iglic: " + input +
+                ":2: $: the weight's line of action (x = 9) does not pass strictly between the "
+                "support contacts (x = 0 and 3): the object would tip over\n");
+  std::string text;
+  ASSERT_EQ(run_shell("pdftotext " + path + " -", text), 0);
+  EXPECT_TRUE(contains(text, "1 grasp from o.jsonl")) << text;
+  EXPECT_TRUE(std::regex_search(text, std::regex("(^|\n)grasp 3\n"))) << text;  // its marker
+  EXPECT_FALSE(contains(text, "grasp 1\n")) << text;
+}
+
 // An empty grasp list draws the bare chart and says so on standard error.
 TEST(Plot, EmptyGraspListDrawsTheBareChart) {
   const std::string directory = make_scratch_directory("PlotEmpty");
