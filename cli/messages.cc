@@ -3,13 +3,18 @@
 #include <iostream>
 
 #include "iglic/io/streams.h"
+#include "iglic/io/text_quote.h"
 
 namespace iglic::cli {
 
-void print_error(std::string_view message) { std::cerr << "iglic: " << message << '\n'; }
+// Every message is one line that starts with "iglic: ", whatever names it carries: a file
+// or object name with a newline in it would otherwise start a line of its own.
+void print_error(std::string_view message) {
+  std::cerr << "iglic: " << io::escape_for_message(message) << '\n';
+}
 
 void print_warning(std::string_view message) {
-  std::cerr << "iglic: warning: " << message << '\n';
+  std::cerr << "iglic: warning: " << io::escape_for_message(message) << '\n';
 }
 
 std::optional<ExitStatus> refuse_directory_input(const std::string& path) {

@@ -215,7 +215,7 @@ std::string describe_parse_error(const CLI::App* app, const CLI::Error& error) {
     // Validation errors read "--width: " and our validator's words (option_checks.h).
     message = as_ours(text);
   }
-  return "iglic: " + message + "\n";
+  return "iglic: " + io::escape_for_message(message) + "\n";
 }
 
 }  // namespace iglic::cli

@@ -71,6 +71,25 @@ std::string quote_for_message(std::string_view text, std::size_t longest) {
   return quoted;
 }
 
+std::string escape_for_message(std::string_view text) {
+  const bool keep_non_ascii = is_valid_utf8(text);
+  const auto plain = [keep_non_ascii](char c) {
+    const auto byte = static_cast<unsigned char>(c);
+    return byte >= 0x20 && byte != 0x7F && (byte < 0x80 || keep_non_ascii);
+  };
+  std::string escaped;
+  escaped.reserve(text.size());
+  for (const char c : text) {
+    if (plain(c)) {
+      escaped += c;
+    } else {
+      escaped += "\\x";
+      append_hex_digits(escaped, static_cast<unsigned char>(c));
+    }
+  }
+  return escaped;
+}
+
 std::string join_for_message(std::span<const std::string_view> names) {
   std::string joined;
   for (const std::string_view name : names) {

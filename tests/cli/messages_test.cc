@@ -181,6 +181,38 @@ TEST(ClassifyMessages, NamesTheMissingFlags) {
   });
 }
 
+// A name with a newline in it (a file, an -o path, an object) is escaped as \x0a, so that
+// every line on standard error is a message that starts with "iglic: ".
+TEST(Messages, NamesWithControlCharactersStayOnTheirLine) {
+  const std::string directory = make_scratch_directory("ControlCharacters");
+  const std::string objects = directory + "/n.jsonl";
+  write_file(objects,
+             "{\"name\": \"three\\nfingers\", \"polygon\": [[0, 0], [3, 0], [3, 2], [0, 2]], "
+             "\"cg\": [1.5, 1], \"fingers\": [{\"edge\": 1, \"at\": 0.25}, {\"point\": [0, 0.5]}, "
+             "{\"edge\": 2, \"at\": 0.5}]}\n"
+             "{\"name\": \"bad\\nobject\", \"polygon\": [[0, 0], [3, 0], [3, 2]], \"cg\": [9, 9], "
+             "\"fingers\": [{\"edge\": 1, \"at\": 0.25}, {\"point\": [0, 0.5]}]}\n");
+  const std::string bad_object =
+      "iglic: " + objects +
+      ":2: $ (bad\\x0aobject): the weight's line of action (x = 9) does not pass strictly "
+      "between the support contacts (x = 0 and 3): the object would tip over\n";
+  expect_messages({
+      {{"draw", "samples/objects.json", "--object", "a\nb", "-o", directory + "/a.png"}, 1,
+       "iglic: samples/objects.json has no object named a\\x0ab\n"},
+      {{"classify", "-i", "a\nb.csv"}, 3,
+       "iglic: cannot read a\\x0ab.csv: No such file or directory\n"},
+      {{"chart", "-o", "x\ny.gif"}, 1,
+       "iglic: cannot tell the image format of x\\x0ay.gif from its extension (.png, .svg, "
+       ".pdf): give --format\n"},
+      {{"plot", objects, "--keep-going", "-o", directory + "/n.svg"}, 2,
+       "iglic: warning: " + objects +
+           ":1: $ (three\\x0afingers): 3 fingers: the chart shows two-finger grasps, so it is "
+           "left off (iglic analyze answers it exactly)\n" +
+           bad_object + "iglic: " + objects + " holds no grasps: drawing the bare chart\n"},
+      {{"analyze", objects, "--format", "csv"}, 2, bad_object},
+  });
+}
+
 // A directory is not a file: status 3 for every command that reads one, whatever its name
 // says or --input-format.
 TEST(InputMessages, ADirectoryIsRefusedAsUnreadable) {

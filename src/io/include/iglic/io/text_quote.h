@@ -16,6 +16,12 @@ bool is_valid_utf8(std::string_view text);
 /// text that is not valid UTF-8) every non-ASCII byte written as \xNN.
 std::string quote_for_message(std::string_view text, std::size_t longest = 40);
 
+/// A whole message as it can be printed on one line: control characters (a newline in a
+/// file or object name, say) and, in text that is not valid UTF-8, every non-ASCII byte
+/// written as \xNN, as quote_for_message writes them; all else, backslashes and quotes
+/// included, as it is, so that text quote_for_message made is kept unchanged.
+std::string escape_for_message(std::string_view text);
+
 /// Names listed in a message, separated by commas: `psi1, psi2, ratio`.
 std::string join_for_message(std::span<const std::string_view> names);
 
