@@ -70,6 +70,65 @@ TEST(ParseErrors, EverySubcommandWordsCli11sErrorsAsItsOwn) {
   });
 }
 
+// An unknown option in a subcommand is named, even where a positional is missing too: CLI11
+// checks what is required first, which said "GRASPS is missing" for `iglic plot --bogus`.
+TEST(ParseErrors, UnknownOptionIsNamedBeforeAMissingPositional) {
+  expect_messages({
+      {{"plot", "--bogus"}, 1, "iglic: plot: unknown option \"--bogus\"; see iglic plot --help\n"},
+      {{"plot", "-V"}, 1, "iglic: plot: unknown option \"-V\"; see iglic plot --help\n"},
+      {{"analyze", "--bogus"}, 1,
+       "iglic: analyze: unknown option \"--bogus\"; see iglic analyze --help\n"},
+      {{"draw", "--bogus"}, 1, "iglic: draw: unknown option \"--bogus\"; see iglic draw --help\n"},
+      {{"draw", "--no-chart", "-q"}, 1,
+       "iglic: draw: unknown option \"-q\"; see iglic draw --help\n"},
+      {{"--bogus", "plot"}, 1, "iglic: unknown option \"--bogus\"; see iglic --help\n"},
+  });
+}
+
+// "--" ends a subcommand's options, as POSIX has it: what follows is an operand (a file
+// named "-x.csv"), and an operand the subcommand has no place for is named as its own, not
+// taken for a subcommand or a top-level option. Before the subcommand it means nothing.
+TEST(ParseErrors, DoubleDashEndsASubcommandsOptions) {
+  expect_messages({
+      {{"classify", "--", "x"}, 1,
+       "iglic: classify: unexpected argument \"x\"; see iglic classify --help\n"},
+      {{"chart", "--", "x"}, 1,
+       "iglic: chart: unexpected argument \"x\"; see iglic chart --help\n"},
+      {{"classify", "--", "--psi1", "pi"}, 1,
+       "iglic: classify: unexpected argument \"--psi1\"; see iglic classify --help\n"},
+      {{"classify", "--psi1", "pi", "--", "--psi2", "-pi/4"}, 1,
+       "iglic: classify: unexpected argument \"--psi2\"; see iglic classify --help\n"},
+      {{"plot", "--", "samples/paper-grasps.csv", "-o", "p.png"}, 1,
+       "iglic: plot: unexpected argument \"-o\"; see iglic plot --help\n"},
+      {{"plot", "samples/paper-grasps.csv", "--", "y.csv"}, 1,
+       "iglic: plot: unexpected argument \"y.csv\"; see iglic plot --help\n"},
+      {{"analyze", "--", "a.json", "-b"}, 1,
+       "iglic: analyze: unexpected argument \"-b\"; see iglic analyze --help\n"},
+      {{"plot", "--"}, 1, "iglic: plot: GRASPS is missing; see iglic plot --help\n"},
+      {{"--", "classify"}, 1,
+       "iglic: unexpected argument \"--\" before the subcommand; see iglic --help\n"},
+  });
+
+  // A file whose name starts with '-' is read after "--", by every command that reads one.
+  const std::string directory = make_scratch_directory("DoubleDash");
+  write_file(directory + "/-grasps.csv", read_file(source_root() + "/samples/paper-grasps.csv"));
+  write_file(directory + "/-block.json",
+             read_file(source_root() + "/samples/objects-block.json"));
+  const std::vector<std::vector<std::string>> accepted{
+      {"plot", "-o", "p.png", "--", "-grasps.csv"},
+      {"analyze", "--format", "csv", "--", "-block.json"},
+      {"draw", "-o", "d.svg", "--", "-block.json"},
+      {"chart", "-o", "c.svg", "--"},
+  };
+  for (const std::vector<std::string>& arguments : accepted) {
+    const ProcessResult result = run_iglic(arguments, {}, directory);
+    EXPECT_EQ(result.exit_status, 0) << arguments.front() << ": " << result.standard_error;
+    EXPECT_EQ(result.standard_error, "") << arguments.front();
+  }
+  EXPECT_EQ(read_file(directory + "/p.png").substr(1, 3), "PNG");
+  EXPECT_EQ(read_file(directory + "/d.svg").rfind("<?xml", 0), 0u);
+}
+
 // Refused values are quoted, the accepted ones listed, and numbers written as people do.
 TEST(ParseErrors, RefusedValuesNameWhatIsAccepted) {
   expect_messages({
@@ -122,6 +181,38 @@ TEST(ClassifyMessages, NamesTheMissingFlags) {
   });
 }
 
+// A name with a newline in it (a file, an -o path, an object) is escaped as \x0a, so that
+// every line on standard error is a message that starts with "iglic: ".
+TEST(Messages, NamesWithControlCharactersStayOnTheirLine) {
+  const std::string directory = make_scratch_directory("ControlCharacters");
+  const std::string objects = directory + "/n.jsonl";
+  write_file(objects,
+             "{\"name\": \"three\\nfingers\", \"polygon\": [[0, 0], [3, 0], [3, 2], [0, 2]], "
+             "\"cg\": [1.5, 1], \"fingers\": [{\"edge\": 1, \"at\": 0.25}, {\"point\": [0, 0.5]}, "
+             "{\"edge\": 2, \"at\": 0.5}]}\n"
+             "{\"name\": \"bad\\nobject\", \"polygon\": [[0, 0], [3, 0], [3, 2]], \"cg\": [9, 9], "
+             "\"fingers\": [{\"edge\": 1, \"at\": 0.25}, {\"point\": [0, 0.5]}]}\n");
+  const std::string bad_object =
+      "iglic: " + objects +
+      ":2: $ (bad\\x0aobject): the weight's line of action (x = 9) does not pass strictly "
+      "between the support contacts (x = 0 and 3): the object would tip over\n";
+  expect_messages({
+      {{"draw", "samples/objects.json", "--object", "a\nb", "-o", directory + "/a.png"}, 1,
+       "iglic: samples/objects.json has no object named a\\x0ab\n"},
+      {{"classify", "-i", "a\nb.csv"}, 3,
+       "iglic: cannot read a\\x0ab.csv: No such file or directory\n"},
+      {{"chart", "-o", "x\ny.gif"}, 1,
+       "iglic: cannot tell the image format of x\\x0ay.gif from its extension (.png, .svg, "
+       ".pdf): give --format\n"},
+      {{"plot", objects, "--keep-going", "-o", directory + "/n.svg"}, 2,
+       "iglic: warning: " + objects +
+           ":1: $ (three\\x0afingers): 3 fingers: the chart shows two-finger grasps, so it is "
+           "left off (iglic analyze answers it exactly)\n" +
+           bad_object + "iglic: " + objects + " holds no grasps: drawing the bare chart\n"},
+      {{"analyze", objects, "--format", "csv"}, 2, bad_object},
+  });
+}
+
 // A directory is not a file: status 3 for every command that reads one, whatever its name
 // says or --input-format.
 TEST(InputMessages, ADirectoryIsRefusedAsUnreadable) {
@@ -161,6 +252,54 @@ TEST(ImageMessages, ScaleForVectorOutputIsAWarning) {
         directory + "/d.svg"},
        0, "iglic: warning: --scale applies to PNG only; ignored for svg output\n"},
   });
+}
+
+// A PNG's pixels, --scale applied, must be ones Cairo can draw (32767 a side) and no fewer
+// than the figure's smallest legible page (the chart 300 x 200, the grasp diagram
+// 200 x 200): refused before any drawing, with status 1, where Cairo failed with 70 or a
+// 75 x 50 chart was written. SVG and PDF, which --scale leaves alone, are drawn.
+TEST(ImageMessages, ScaleThatMakesAPngTooLargeOrTooSmallIsRefused) {
+  const std::string directory = make_scratch_directory("ScaleLimits");
+  const std::string png = directory + "/x.png";
+  write_file(png, "old");
+  const std::string too_large =
+      "iglic: --scale 8 makes a 32800 x 1600 pixel PNG; the largest is 32767 pixels a side\n";
+  expect_messages({
+      {{"chart", "--width", "4100", "--height", "200", "--scale", "8", "-o", png}, 1, too_large},
+      {{"plot", "samples/paper-grasps.csv", "--width", "4100", "--height", "200", "--scale", "8",
+        "-o", png},
+       1, too_large},
+      {{"draw", "samples/objects-block.json", "--width", "4100", "--height", "200", "--scale",
+        "8", "-o", png},
+       1, too_large},
+      {{"chart", "--width", "300", "--height", "4096", "--scale", "8", "-o", png}, 1,
+       "iglic: --scale 8 makes a 2400 x 32768 pixel PNG; the largest is 32767 pixels a side\n"},
+      {{"plot", "samples/paper-grasps.csv", "--width", "300", "--height", "200", "--scale",
+        "0.25", "-o", png},
+       1,
+       "iglic: --scale 0.25 makes a 75 x 50 pixel PNG; the smallest legible is 300 x 200 "
+       "pixels\n"},
+      {{"chart", "--scale", "0.37", "-o", png}, 1,
+       "iglic: --scale 0.37 makes a 296 x 222 pixel PNG; the smallest legible is 300 x 200 "
+       "pixels\n"},
+      {{"draw", "samples/objects-block.json", "--width", "300", "--height", "300", "--scale",
+        "0.5", "-o", png},
+       1,
+       "iglic: --scale 0.5 makes a 150 x 150 pixel PNG; the smallest legible is 200 x 200 "
+       "pixels\n"},
+  });
+  EXPECT_EQ(read_file(png), "old");
+
+  expect_messages({
+      {{"chart", "--scale", "0.375", "-o", png}, 0, ""},
+      {{"draw", "samples/objects-block.json", "--width", "400", "--height", "400", "--scale",
+        "0.5", "-o", directory + "/d.png"},
+       0, ""},
+      {{"chart", "--width", "4100", "--height", "200", "--scale", "8", "-o",
+        directory + "/c.svg"},
+       0, "iglic: warning: --scale applies to PNG only; ignored for svg output\n"},
+  });
+  EXPECT_EQ(read_file(png).substr(1, 3), "PNG");
 }
 
 // --format and -o's extension must agree: a PDF is never written into x.svg.
@@ -213,6 +352,9 @@ TEST(Help, ShowsCleanTypesRangesAndDefaults) {
   }
   const ProcessResult plot = run_iglic({"plot", "--help"});
   const std::string& text = plot.standard_output;
+  // The usage line names the positionals a person gives, and nothing else.
+  EXPECT_NE(text.find("\nUsage: iglic plot [OPTIONS] GRASPS\n"), std::string::npos) << text;
+  EXPECT_EQ(text.find("\n\n\n"), std::string::npos) << text;
   EXPECT_NE(text.find("  --width SIZE                Page width: pixels for PNG, points for "
                       "SVG/PDF; 300 to 10000 (default 800)\n"),
             std::string::npos)
@@ -224,6 +366,9 @@ TEST(Help, ShowsCleanTypesRangesAndDefaults) {
   EXPECT_NE(text.find("  --input-format FORMAT       csv, jsonl or json: "), std::string::npos);
   EXPECT_NE(text.find("  GRASPS REQUIRED             "), std::string::npos);
   const ProcessResult classify = run_iglic({"classify", "--help"});
+  EXPECT_NE(classify.standard_output.find("\nUsage: iglic classify [OPTIONS]\n"),
+            std::string::npos)
+      << classify.standard_output;
   EXPECT_NE(classify.standard_output.find("  -f,--format FORMAT          text, csv, jsonl or "
                                           "json: the output format (default: text for one"),
             std::string::npos)
