@@ -82,11 +82,11 @@ class ChartPainter {
       : canvas_(canvas), cairo_(canvas.cairo()), chart_(chart), page_(page), report_(report) {
     lay_out_page();
     // The legend names the curves that find no label, so the page is laid out again with
-    // them in it; the labels are placed once more on the final frame when drawn.
-    plan_plot();
+    // them in it; the labels are placed once more if that moved the frame.
+    plan_ = plan_plot();
     if (!unlabelled_curves_.empty() || names_shortened_ > 0 || !numbered_names_.empty() ||
         shared_dots_ > 0) {
-      lay_out_page();
+      relay_out_page();
     }
     // Numbers on the chart are no use without their names in the legend: where the list
     // does not fit, its names take fewer lines, down to one; only where even that does not
@@ -98,8 +98,8 @@ class ChartPainter {
         continue;
       }
       may_number_ = false;
-      plan_plot();
-      lay_out_page();
+      plan_ = plan_plot();
+      relay_out_page();
       break;
     }
   }
@@ -213,6 +213,17 @@ class ChartPainter {
       const std::size_t space = line.rfind(' ');
       if (space == std::string::npos) return canvas_.fitted(line, room);
       line.resize(space);
+    }
+  }
+
+  // The page laid out again for a legend that changed; the plot's plan kept only if the
+  // frame stayed where it was.
+  void relay_out_page() {
+    const Box frame = layout_.frame;
+    lay_out_page();
+    const Box& now = layout_.frame;
+    if (now.x0 != frame.x0 || now.y0 != frame.y0 || now.x1 != frame.x1 || now.y1 != frame.y1) {
+      plan_.reset();
     }
   }
 
@@ -336,7 +347,7 @@ class ChartPainter {
     draw_grid();
     draw_curves();
 
-    PlotPlan plan = plan_plot();
+    PlotPlan plan = plan_ ? std::move(*plan_) : plan_plot();
     const std::vector<MarkerGroup>& groups = plan.groups;
     const std::vector<Box>& boxes = plan.boxes;
     const std::vector<PageSegment>& leaders = plan.leaders;
@@ -1353,6 +1364,8 @@ class ChartPainter {
   ChartReport* report_;
   PageLayout layout_{};
   std::vector<const figure::ChartCurve*> unlabelled_curves_;
+  // The plot's plan on the final frame, once made, for draw_plot_area.
+  std::optional<PlotPlan> plan_;
   std::vector<LegendSection> legend_;
   bool has_panel_{};
   bool legend_below_{};
