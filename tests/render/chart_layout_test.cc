@@ -16,6 +16,7 @@
 #include "iglic/core/angles.h"
 #include "iglic/figure/chart_figure.h"
 #include "iglic/render/chart_renderer.h"
+#include "render/chart_fixtures.h"
 #include "render/image_probes.h"
 #include "style.h"
 
@@ -36,18 +37,6 @@ Drawn draw(const figure::Chart& chart, const PageOptions& page) {
 
 figure::Chart bare_chart(figure::ChartOptions options = {}) {
   return figure::ChartBuilder().finish(options);
-}
-
-figure::Chart paper_grasps_chart(const std::string& title = "The paper's grasps") {
-  figure::ChartBuilder builder;
-  builder.add_grasp("P1 (16)", {kPi, -0.25 * kPi, -0.75, -0.5});
-  builder.add_grasp("P2 (17)", {7 * kPi / 6, 0.25 * kPi, 0.7, -0.5});
-  builder.add_grasp("level", {kPi, 0.0, 0.0, -0.5});
-  builder.add_grasp("outside", {kPi / 3, 0.0, 0.5, -0.5});
-  builder.add_grasp("both", {0.75 * kPi, 0.0, 0.5, std::nullopt});
-  figure::ChartOptions options;
-  options.title = title;
-  return std::move(builder).finish(options);
 }
 
 bool inside(const Box& outer, const Box& inner) {

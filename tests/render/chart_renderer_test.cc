@@ -16,6 +16,7 @@
 #include "canvas.h"
 #include "iglic/core/angles.h"
 #include "iglic/core/chart_geometry.h"
+#include "render/chart_fixtures.h"
 #include "render/image_probes.h"
 #include "style.h"
 #include "support/run_binary.h"
@@ -47,18 +48,6 @@ figure::Chart unlabelled_family(const std::vector<double>& ratios) {
   figure::Chart chart = figure::ChartBuilder().finish(options);
   for (figure::ChartCurve& curve : chart.family) curve.labels.clear();
   return chart;
-}
-
-figure::Chart paper_grasps_chart() {
-  figure::ChartBuilder builder;
-  builder.add_grasp("P1 (16)", {kPi, -0.25 * kPi, -0.75, -0.5});
-  builder.add_grasp("P2 (17)", {7 * kPi / 6, 0.25 * kPi, 0.7, -0.5});
-  builder.add_grasp("level", {kPi, 0.0, 0.0, -0.5});
-  builder.add_grasp("outside", {kPi / 3, 0.0, 0.5, -0.5});
-  builder.add_grasp("both", {0.75 * kPi, 0.0, 0.5, std::nullopt});
-  figure::ChartOptions options;
-  options.title = "The paper's grasps";
-  return std::move(builder).finish(options);
 }
 
 const std::vector<double> kProbes{-1.45, -1.0, -0.5, 0.0, 0.4, 0.9, 1.3, 1.5};
