@@ -133,10 +133,6 @@ inline constexpr double kNarrowestDescribedLegend = 150;
 /// page), its sections side by side with this much between them.
 inline constexpr double kBelowLegendGain = 1.1;
 inline constexpr double kLegendColumnSpacing = 12;
-/// A curve's label set beside the curve keeps at least this from it, joined to it by a
-/// leader line this wide in the label's colour.
-inline constexpr double kCurveLeaderGap = 8;
-inline constexpr double kLeaderLineWidth = 0.8;
 /// The plot's side is never less than this.
 inline constexpr double kSmallestPlot = 40;
 
