@@ -68,6 +68,26 @@ void LabelPlacement::place_regardless(Label label) {
 
 // ---- segments ---------------------------------------------------------------------------
 
+bool crosses(const PageSegment& a, const PageSegment& b) {
+  // Each segment's ends on opposite sides of the other's line, or on it.
+  const auto side = [](PagePoint p, PagePoint q, PagePoint r) {
+    const double cross = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+    return (cross > 0) - (cross < 0);
+  };
+  const int c = side(a.from, a.to, b.from);
+  const int d = side(a.from, a.to, b.to);
+  const int e = side(b.from, b.to, a.from);
+  const int f = side(b.from, b.to, a.to);
+  if (c * d > 0 || e * f > 0) return false;
+  if (c == 0 && d == 0) {  // on one line: do they overlap?
+    return std::max(std::min(a.from.x, a.to.x), std::min(b.from.x, b.to.x)) <=
+               std::min(std::max(a.from.x, a.to.x), std::max(b.from.x, b.to.x)) &&
+           std::max(std::min(a.from.y, a.to.y), std::min(b.from.y, b.to.y)) <=
+               std::min(std::max(a.from.y, a.to.y), std::max(b.from.y, b.to.y));
+  }
+  return true;
+}
+
 bool crosses(const PageSegment& segment, const Box& box) {
   // Liang and Barsky: clip the segment's parameter range to each slab of the box.
   const double dx = segment.to.x - segment.from.x;

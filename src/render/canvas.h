@@ -92,6 +92,8 @@ struct PageSegment {
 
 /// True if the segment passes through `box` (touching its edge counts).
 bool crosses(const PageSegment& segment, const Box& box);
+/// True if the two segments cross or touch.
+bool crosses(const PageSegment& a, const PageSegment& b);
 
 /// Polylines on the page (curves, leader lines) bucketed on a grid, so that whether a box
 /// crosses any of them is answered from the few pieces near it.

@@ -743,6 +743,10 @@ class ChartPainter {
         if (crosses(other, box)) return false;
       }
       if (!leader) return nearest_marker_is(i, box, drawn);
+      // Two leaders that cross would seem to swap their labels.
+      for (std::size_t k = 0; k < leaders.size() && !over_markers; ++k) {
+        if (crosses(*leader, leaders[k])) return false;
+      }
       for (std::size_t j = 0; j < boxes.size() && !over_markers; ++j) {
         if (j != i && crosses(*leader, boxes[j])) return false;
       }

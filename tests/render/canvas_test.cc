@@ -378,6 +378,19 @@ TEST(Segments, CrossBoxesThroughAnyPart) {
   EXPECT_FALSE(crosses({{25, 0}, {25, 30}}, box));  // vertical, to the right
 }
 
+// Two segments cross where each one's ends lie on opposite sides of the other (or on it);
+// on one line, only where they overlap. Two leader lines that cross would seem to swap
+// their labels.
+TEST(Segments, CrossOtherSegments) {
+  const PageSegment a{{0, 0}, {10, 10}};
+  EXPECT_TRUE(crosses(a, PageSegment{{0, 10}, {10, 0}}));    // an X
+  EXPECT_TRUE(crosses(a, PageSegment{{5, 5}, {10, 0}}));     // touching at a point of a
+  EXPECT_FALSE(crosses(a, PageSegment{{0, 2}, {8, 10}}));    // parallel
+  EXPECT_FALSE(crosses(a, PageSegment{{6, 0}, {10, 3}}));    // would cross a if extended
+  EXPECT_TRUE(crosses(a, PageSegment{{5, 5}, {20, 20}}));    // overlapping, on one line
+  EXPECT_FALSE(crosses(a, PageSegment{{11, 11}, {20, 20}}));  // on one line, apart
+}
+
 // The index finds the polylines crossing a box, leaves out the owner asked to, and tells
 // how far a point is from one owner's lines and from the others'.
 TEST(Segments, IndexFindsWhatCrossesABox) {
