@@ -106,7 +106,11 @@ bool crosses(const PageSegment& segment, const Box& box) {
   return clip(dx, segment.from.x, box.x0, box.x1) && clip(dy, segment.from.y, box.y0, box.y1);
 }
 
-namespace {
+double distance_to_box(PagePoint point, const Box& box) {
+  return std::hypot(point.x - std::clamp(point.x, box.x0, box.x1),
+                    point.y - std::clamp(point.y, box.y0, box.y1));
+}
+
 double distance_to_segment(PagePoint point, const PageSegment& segment) {
   const double dx = segment.to.x - segment.from.x;
   const double dy = segment.to.y - segment.from.y;
@@ -119,7 +123,6 @@ double distance_to_segment(PagePoint point, const PageSegment& segment) {
                 1.0);
   return std::hypot(segment.from.x + t * dx - point.x, segment.from.y + t * dy - point.y);
 }
-}  // namespace
 
 SegmentIndex::SegmentIndex(const Box& bounds, double cell)
     : bounds_(bounds),
@@ -244,7 +247,7 @@ std::string Canvas::fitted(std::string text, double width) {
   while (!text.empty()) {
     do {
       text.pop_back();
-    } while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0U) == 0x80U);
+    } while (!text.empty() && is_utf8_continuation(text.back()));
     if (!text.empty()) text.pop_back();  // the first byte of the character
     if (text_width(text + "\u2026") <= width) return text + "\u2026";
   }
@@ -257,7 +260,7 @@ std::string Canvas::fitted_in_middle(const std::string& text, double width) {
   std::size_t tail_start = text.size();
   while (tail_start > 0) {
     std::size_t start = tail_start - 1;
-    while (start > 0 && (static_cast<unsigned char>(text[start]) & 0xC0U) == 0x80U) --start;
+    while (start > 0 && is_utf8_continuation(text[start])) --start;
     if (text_width(text.substr(start)) > 0.4 * width) break;
     tail_start = start;
   }
@@ -737,7 +740,7 @@ bool LegendPanel::next_column() {
 
 bool LegendPanel::heading(const std::string& text, double first_entry) {
   canvas_.use_font(kLegendFont, true);
-  if (!room_for(16 + first_entry)) {
+  if (!room_for(first_entry > 0 ? kHeadingHeight + first_entry : 16)) {
     if (first_entry > 0) {
       truncated_ = true;
       left_out_.push_back(text);

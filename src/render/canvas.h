@@ -31,6 +31,12 @@ struct PagePoint {
 inline constexpr std::size_t kLabelsPerRing = 16;
 inline constexpr std::size_t kLabelRings = 5;
 
+/// True if `byte` continues a UTF-8 character rather than starting one: text is cut and
+/// counted a whole character at a time.
+inline bool is_utf8_continuation(char byte) {
+  return (static_cast<unsigned char>(byte) & 0xC0U) == 0x80U;
+}
+
 /// True if the boxes share more than an edge.
 bool overlaps(const Box& a, const Box& b);
 /// True if `inner` lies within `outer`, edges included.
@@ -92,6 +98,10 @@ struct PageSegment {
 
 /// True if the segment passes through `box` (touching its edge counts).
 bool crosses(const PageSegment& segment, const Box& box);
+/// How far `point` is from `box`: zero where the box holds it.
+double distance_to_box(PagePoint point, const Box& box);
+/// How far `point` is from the nearest point of `segment`.
+double distance_to_segment(PagePoint point, const PageSegment& segment);
 /// True if the two segments cross or touch.
 bool crosses(const PageSegment& a, const PageSegment& b);
 
@@ -279,7 +289,8 @@ class LegendPanel {
   static constexpr double kTextIndent = 24;
 
   /// Starts a section headed `text`; false, drawing nothing, if it has no room, or none for
-  /// `first_entry` more below it (so that a heading never ends a column alone).
+  /// its first entry, `first_entry` high, below it (so that a heading never ends a column
+  /// alone).
   bool heading(const std::string& text, double first_entry = 0);
   /// An entry: `symbol` at the left, then `name` and, below it, a quieter `description`
   /// unless that is empty. Left out, for the closing note, if it has no room.

@@ -864,14 +864,9 @@ class ChartPainter {
   // its own.
   static bool nearest_marker_is(std::size_t i, const Box& box,
                                 const std::vector<DrawnMarker>& drawn) {
-    const auto distance = [&](PagePoint p) {
-      const double dx = std::max({box.x0 - p.x, 0.0, p.x - box.x1});
-      const double dy = std::max({box.y0 - p.y, 0.0, p.y - box.y1});
-      return std::hypot(dx, dy);
-    };
-    const double own = distance(drawn[i].at);
+    const double own = distance_to_box(drawn[i].at, box);
     for (std::size_t j = 0; j < drawn.size(); ++j) {
-      if (j != i && distance(drawn[j].at) < own) return false;
+      if (j != i && distance_to_box(drawn[j].at, box) < own) return false;
     }
     return true;
   }
@@ -905,14 +900,14 @@ class ChartPainter {
     std::vector<std::string> cuts;
     std::string kept = name;
     std::size_t characters = 0;
-    for (const char c : name) characters += (static_cast<unsigned char>(c) & 0xC0U) != 0x80U;
+    for (const char c : name) characters += !is_utf8_continuation(c);
     const bool has_spaces = name.find(' ', 1) != std::string::npos;
     while (characters > kShortestName) {
       // One whole UTF-8 character off the end: its continuation bytes, then its first.
       while (!kept.empty()) {
-        const auto last = static_cast<unsigned char>(kept.back());
+        const bool continuation = is_utf8_continuation(kept.back());
         kept.pop_back();
-        if ((last & 0xC0U) != 0x80U) break;
+        if (!continuation) break;
       }
       --characters;
       // Cut between words where the name has them: "grasp 04: wooden…", not "grasp 04: wo…".
@@ -1342,10 +1337,7 @@ class ChartPainter {
     for (const LegendSection& section : sections) {
       // The heading with room for its first entry, or not at all.
       const double first = section.items.empty() ? 0.0 : item_height(section.items.front(), width);
-      if (!legend.heading(section.heading,
-                          first + LegendPanel::kHeadingHeight - LegendPanel::kEntryHeight + 1)) {
-        continue;
-      }
+      if (!legend.heading(section.heading, first)) continue;
       if (report_) report_->headings.push_back(section.heading);
       for (const LegendItem& item : section.items) {
         switch (item.kind) {

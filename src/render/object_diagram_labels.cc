@@ -61,20 +61,7 @@ constexpr std::array<NamePass, 7> kNamePasses{{{2, false, false, false, false, f
 // A name whose box lies farther than this from its point gets a leader line to it.
 constexpr double kLeaderDistance = kNameGap + 8;
 
-// How far the box is from the point, zero where it holds it.
-double distance_to_box(PagePoint p, const Box& box) {
-  return std::hypot(p.x - std::clamp(p.x, box.x0, box.x1), p.y - std::clamp(p.y, box.y0, box.y1));
-}
 constexpr double kLeaderWidth = 0.7;
-
-double distance_to_segment(PagePoint p, PagePoint a, PagePoint b) {
-  const double dx = b.x - a.x;
-  const double dy = b.y - a.y;
-  const double length2 = dx * dx + dy * dy;
-  const double t =
-      length2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / length2, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-}
 
 }  // namespace
 
@@ -103,17 +90,17 @@ void ObjectDiagramPainter::place_labels() {
                        [&](const Box& other) { return overlaps(box, other); });
   };
   // A force's size goes only where its own arrow is the nearest force arrow.
-  std::vector<std::pair<PagePoint, PagePoint>> forces;
+  std::vector<PageSegment> forces;
   for (const figure::DiagramLabel& label : diagram_.labels) {
-    if (label.arrow) forces.emplace_back(on_page(label.arrow->tail), on_page(label.arrow->tip));
+    if (label.arrow) forces.push_back({on_page(label.arrow->tail), on_page(label.arrow->tip)});
   }
   const auto nearest_is_own = [&](const Box& box, const figure::DiagramLabel& label) {
     if (!label.arrow) return true;
     const PagePoint centre{0.5 * (box.x0 + box.x1), 0.5 * (box.y0 + box.y1)};
-    const double own = distance_to_segment(centre, on_page(label.arrow->tail),
-                                           on_page(label.arrow->tip));
-    return std::all_of(forces.begin(), forces.end(), [&](const auto& other) {
-      return distance_to_segment(centre, other.first, other.second) >= own;
+    const double own =
+        distance_to_segment(centre, {on_page(label.arrow->tail), on_page(label.arrow->tip)});
+    return std::all_of(forces.begin(), forces.end(), [&](const PageSegment& other) {
+      return distance_to_segment(centre, other) >= own;
     });
   };
   std::vector<std::size_t> owners;  // the diagram's label each placed label shows
