@@ -112,6 +112,15 @@ iglic_add_layer(core
   src/core/wrench.cc
 )
 target_link_libraries(iglic_core PUBLIC Eigen3::Eigen)
+# Dragonbox, from fmt used header-only, finds the shortest digits of a number faster than
+# std::to_chars, with the same bytes (src/core/number_format.cc). Optional: without fmt
+# the core uses std::to_chars, and nothing of fmt is needed by users of the library.
+find_package(fmt 9 QUIET CONFIG)
+if(fmt_FOUND)
+  target_link_libraries(iglic_core PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only>)
+  set_source_files_properties(src/core/number_format.cc PROPERTIES
+                              COMPILE_DEFINITIONS IGLIC_DRAGONBOX=1)
+endif()
 
 # Reading grasps and writing results: CSV, JSON Lines, JSON, text.
 if(IGLIC_BUILD_IO)

@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libeigen3-dev libcairo2-dev libpng-dev libfontconfig-dev libcli11-dev nlohmann-json3-dev
+  libfmt-dev                                # Dragonbox, for the shortest digits of numbers
   googletest libgtest-dev libbenchmark-dev
   fonts-dejavu-core
   librsvg2-bin poppler-utils libxml2-utils   # the tests check SVG and PDF output with these

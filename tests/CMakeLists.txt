@@ -29,6 +29,7 @@ iglic_add_test(core_tests
           core/finger_feasibility_test.cc
           core/liftability_test.cc
           core/mirror_symmetry_test.cc
+          core/number_format_test.cc
           core/object_analysis_test.cc
           core/object_test.cc
           core/polygon_test.cc

@@ -1,6 +1,7 @@
 #pragma once
-// Numbers as text, independent of the locale (std::to_chars): the one place where iglic
-// turns a double into digits, for data files, messages and figures alike.
+// Numbers as text, independent of the locale: the one place where iglic turns a double
+// into digits, for data files, messages and figures alike. The shortest form is
+// std::to_chars's, byte for byte (found with Dragonbox where the build has fmt).
 
 #include <string>
 
