@@ -201,6 +201,7 @@ if(IGLIC_BUILD_CLI)
     cli/draw_command.cc
     cli/image_output.cc
     cli/bad_records.cc
+    cli/block_output.cc
     cli/messages.cc
     cli/option_checks.cc
     cli/output_target.cc

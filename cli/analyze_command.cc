@@ -1,7 +1,5 @@
 #include "analyze_command.h"
 
-#include <poll.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
@@ -24,6 +22,7 @@
 #include "iglic/io/streams.h"
 #include "iglic/io/unknown_key_warnings.h"
 #include "bad_records.h"
+#include "block_output.h"
 #include "messages.h"
 #include "option_checks.h"
 #include "output_target.h"
@@ -97,25 +96,10 @@ class AnalyzingVisitor : public io::ObjectVisitor {
 // one-thread path would have: the same bytes, the same messages in the same order, and
 // the same stop at the first bad object without --keep-going.
 
-// What a block's messages say, and after how many of its rows.
-struct BlockMessage {
-  std::size_t rows_before{};
-  std::optional<std::string> error{};        ///< A bad object's message.
-  io::UnknownKeyWarning unknown_key{};       ///< Where there is no error: to decide.
-};
-
 // A block of input lines, and how far into the input it ends, for the progress line.
 struct InputBlock {
   io::LineBlock lines{};
   std::uint64_t input_bytes_through{};
-};
-
-// A block's rows, formatted, end to end, and its messages between them.
-struct AnalyzedBlock {
-  std::string rows{};
-  std::vector<std::size_t> row_ends{};
-  std::vector<BlockMessage> messages{};
-  std::uint64_t input_bytes_through{};  ///< As its InputBlock's.
 };
 
 // Analyses the objects of one block after another on a worker thread.
@@ -124,10 +108,8 @@ class BlockAnalyzingVisitor : public io::ObjectVisitor {
   BlockAnalyzingVisitor(io::OutputFormat format, bool keep_going, double vertex_margin)
       : format_(format), keep_going_(keep_going), vertex_margin_(vertex_margin) {}
 
-  void start(AnalyzedBlock& block) {
-    block.rows.clear();
-    block.row_ends.clear();
-    block.messages.clear();
+  void start(FormattedBlock& block) {
+    block.clear();
     block_ = &block;
     writer_ = io::make_analysis_row_writer(format_, block.rows, keep_going_);
   }
@@ -136,72 +118,28 @@ class BlockAnalyzingVisitor : public io::ObjectVisitor {
     const auto analysed = analyse(object, place, vertex_margin_);
     if (const auto* error = std::get_if<io::RecordError>(&analysed)) return on_record_error(*error);
     writer_->write(std::get<ObjectAnalysis>(analysed));
-    block_->row_ends.push_back(block_->rows.size());
+    block_->end_row();
     return true;
   }
   bool on_record_error(const io::RecordError& error) override {
-    block_->messages.push_back({block_->row_ends.size(), error.message, {}});
+    block_->add_message().error = error.message;
     // Without --keep-going the run stops here: nothing after it is read or written.
     if (!keep_going_) return false;
     writer_->write_error(error);
-    block_->row_ends.push_back(block_->rows.size());
+    block_->end_row();
     return true;
   }
   void on_warning(std::string_view) override {}  // a block's warnings are undecided
   void on_undecided_warning(const io::UnknownKeyWarning& warning) override {
-    block_->messages.push_back({block_->row_ends.size(), std::nullopt, warning});
+    block_->add_message().unknown_key = warning;
   }
 
  private:
   io::OutputFormat format_;
   bool keep_going_;
   double vertex_margin_;
-  AnalyzedBlock* block_{nullptr};
+  FormattedBlock* block_{nullptr};
   std::unique_ptr<io::AnalysisWriter> writer_{};
-};
-
-// On the writer thread: a block's rows and messages, as AnalyzingVisitor gives them.
-class BlockWriter {
- public:
-  BlockWriter(io::AnalysisWriter& writer, io::OutputSink& sink, bool keep_going)
-      : writer_(writer), sink_(sink), bad_records_(sink, keep_going),
-        warnings_([this](std::string_view message) { bad_records_.warn(message); }) {}
-
-  // False where the run stops: a bad object without --keep-going, or failed output.
-  bool write(const AnalyzedBlock& block) {
-    written_ = 0;
-    start_ = 0;
-    for (const BlockMessage& message : block.messages) {
-      if (!write_rows(block, message.rows_before)) return false;
-      if (message.error) {
-        if (!bad_records_.report(*message.error)) return false;
-      } else {
-        warnings_.warn(message.unknown_key.key, message.unknown_key.place,
-                       message.unknown_key.message);
-      }
-    }
-    return write_rows(block, block.row_ends.size());
-  }
-  bool had_bad_record() const { return bad_records_.seen(); }
-
- private:
-  // Row by row, so that failed output stops the run after the same row as on one thread.
-  bool write_rows(const AnalyzedBlock& block, std::size_t until) {
-    for (; written_ < until; ++written_) {
-      const std::size_t end = block.row_ends[written_];
-      writer_.write_formatted(std::string_view(block.rows).substr(start_, end - start_));
-      start_ = end;
-      if (sink_.failed()) return false;
-    }
-    return true;
-  }
-
-  io::AnalysisWriter& writer_;
-  io::OutputSink& sink_;
-  BadRecordPolicy bad_records_;
-  io::UnknownKeyWarnings warnings_;
-  std::size_t written_{0};
-  std::size_t start_{0};
 };
 
 struct ParallelRun {
@@ -219,17 +157,10 @@ ParallelRun analyze_lines_in_parallel(const AnalyzeOptions& options, std::size_t
   // so the run ends as promptly as on one thread.
   std::atomic<bool> stopped{false};
   io::LineReader reader(input.fd());
-  reader.set_wait([&stopped, fd = input.fd()] {
-    pollfd readable{fd, POLLIN, 0};
-    constexpr int kCheckEveryMilliseconds = 20;
-    while (!stopped.load()) {
-      if (::poll(&readable, 1, kCheckEveryMilliseconds) != 0) return !stopped.load();
-    }
-    return false;
-  });
+  reader.set_wait(wait_for_input_unless_stopped(input.fd(), stopped));
   io::LineBlockCutter cutter(reader);
-  BlockWriter block_writer(writer, sink, options.keep_going);
-  io::OrderedBlockStages<InputBlock, AnalyzedBlock> stages;
+  BlockWriter<io::AnalysisWriter> block_writer(writer, sink, options.keep_going);
+  io::OrderedBlockStages<InputBlock, FormattedBlock> stages;
   stages.read = [&cutter, &reader](InputBlock& block) {
     if (!cutter.next(block.lines)) return false;
     block.input_bytes_through = reader.bytes_consumed();
@@ -239,8 +170,8 @@ ParallelRun analyze_lines_in_parallel(const AnalyzeOptions& options, std::size_t
     auto visitor = std::make_shared<BlockAnalyzingVisitor>(format, options.keep_going,
                                                            options.vertex_margin);
     auto objects = std::make_shared<io::ObjectLineBlockReader>(input.name(), *visitor);
-    return std::function<void(const InputBlock&, AnalyzedBlock&)>(
-        [visitor, objects](const InputBlock& block, AnalyzedBlock& analyzed) {
+    return std::function<void(const InputBlock&, FormattedBlock&)>(
+        [visitor, objects](const InputBlock& block, FormattedBlock& analyzed) {
           visitor->start(analyzed);
           objects->read(block.lines);
           analyzed.input_bytes_through = block.input_bytes_through;
@@ -250,7 +181,7 @@ ParallelRun analyze_lines_in_parallel(const AnalyzeOptions& options, std::size_t
   // counts what has been written: the input read ahead is not done yet.
   std::uint64_t bytes_written_through = 0;
   progress.measure_bytes_with([&bytes_written_through] { return bytes_written_through; });
-  stages.write = [&block_writer, &stopped, &progress, &bytes_written_through](AnalyzedBlock& block) {
+  stages.write = [&block_writer, &stopped, &progress, &bytes_written_through](FormattedBlock& block) {
     const bool go_on = block_writer.write(block);
     bytes_written_through = block.input_bytes_through;
     progress.count(block.row_ends.size());

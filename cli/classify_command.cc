@@ -1,9 +1,15 @@
 #include "classify_command.h"
 
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -11,9 +17,11 @@
 #include "iglic/core/liftability.h"
 #include "iglic/io/grasp_reader.h"
 #include "iglic/io/number_text.h"
+#include "iglic/io/ordered_blocks.h"
 #include "iglic/io/result_writer.h"
 #include "iglic/io/streams.h"
 #include "bad_records.h"
+#include "block_output.h"
 #include "messages.h"
 #include "option_checks.h"
 #include "output_target.h"
@@ -34,6 +42,7 @@ struct ClassifyOptions {
   bool keep_going{false};
   bool quiet{false};  ///< No progress line.
   bool no_header{false};  ///< CSV output without its header row.
+  std::optional<std::size_t> threads{};  ///< Worker threads; all cores when absent.
 };
 
 // Classifies each record as it arrives and writes its row before the next is read.
@@ -64,6 +73,182 @@ class ClassifyingVisitor : public io::GraspVisitor {
   ProgressLine& progress_;
 };
 
+// The parallel path (--threads above 1): the input is parsed on the main thread, as on
+// one thread (so records are numbered and worded alike, whatever the format), into blocks
+// of grasps; each block is classified and formatted on a worker thread, and written in
+// input order on a writer thread, which alone writes the output and the messages
+// (block_output.h). Parsing is the smaller part of the work; classifying and above all
+// formatting the numbers of each row is the larger, and that is what the workers share.
+
+// A block of grasps as read, and what the reader said between them.
+struct GraspBlock {
+  struct Note {
+    std::size_t grasps_before{};
+    std::optional<io::RecordError> error{};  ///< A bad record; else a warning.
+    std::string warning{};
+  };
+  std::vector<io::GraspInput> grasps{};  ///< The first `count` are the block's.
+  std::size_t count{0};
+  std::vector<Note> notes{};
+  std::uint64_t input_bytes_through{};
+
+  void clear() {
+    count = 0;  // the grasps stay, so that their names' storage is reused
+    notes.clear();
+  }
+  void add(const io::GraspInput& input) {
+    if (count == grasps.size()) {
+      grasps.push_back(input);
+    } else {
+      grasps[count] = input;
+    }
+    ++count;
+  }
+};
+
+// Grasps to a block: the number that keeps the hand-over between threads rare (a block's
+// rows are about 100 kB of CSV) and the blocks in flight small.
+constexpr std::size_t kGraspsPerBlock = 1024;
+
+// On the main thread: fills blocks with what the reader finds, and hands each over when it
+// is full, when the reader would wait for input (so that a pipeline's rows keep coming),
+// and at the end.
+class GraspBlockFiller : public io::GraspVisitor {
+ public:
+  GraspBlockFiller(io::OrderedBlockRun<GraspBlock, FormattedBlock>& run, bool keep_going)
+      : run_(run), keep_going_(keep_going) {}
+
+  bool on_grasp(const io::GraspInput& input) override {
+    GraspBlock* block = current();
+    if (block == nullptr) return false;  // the writer has stopped the run
+    block->add(input);
+    if (block->count == kGraspsPerBlock) hand_over();
+    return true;
+  }
+  bool on_record_error(const io::RecordError& error) override {
+    GraspBlock* block = current();
+    if (block == nullptr) return false;
+    block->notes.push_back({block->count, error, {}});
+    if (keep_going_) return true;
+    hand_over();  // the run stops at this record: nothing after it is read or written
+    return false;
+  }
+  void on_warning(std::string_view message) override {
+    if (GraspBlock* block = current()) block->notes.push_back({block->count, {}, std::string(message)});
+  }
+
+  /// Hands over the block filled so far, if any, as reaching `input_bytes_through`.
+  void hand_over(std::uint64_t input_bytes_through) {
+    if (block_ == nullptr) return;
+    block_->input_bytes_through = input_bytes_through;
+    run_.submit();
+    block_ = nullptr;
+  }
+  void set_bytes_consumed(std::function<std::uint64_t()> bytes_consumed) {
+    bytes_consumed_ = std::move(bytes_consumed);
+  }
+  void hand_over() { hand_over(bytes_consumed_ ? bytes_consumed_() : 0); }
+
+ private:
+  GraspBlock* current() {
+    if (block_ == nullptr) {
+      block_ = run_.acquire();
+      if (block_ != nullptr) block_->clear();
+    }
+    return block_;
+  }
+
+  io::OrderedBlockRun<GraspBlock, FormattedBlock>& run_;
+  bool keep_going_;
+  GraspBlock* block_{nullptr};
+  std::function<std::uint64_t()> bytes_consumed_{};
+};
+
+// On a worker thread: a block's rows, classified and formatted, and its messages between
+// them, as ClassifyingVisitor would have written and said them.
+void classify_block(const GraspBlock& block, io::OutputFormat format, bool keep_going,
+                    FormattedBlock& formatted) {
+  formatted.clear();
+  const auto rows = io::make_result_row_writer(format, formatted.rows, keep_going);
+  std::size_t written = 0;
+  const auto write_grasps_until = [&](std::size_t until) {
+    for (; written < until; ++written) {
+      const io::GraspInput& input = block.grasps[written];
+      rows->write(input, classify(input.grasp));
+      formatted.end_row();
+    }
+  };
+  for (const GraspBlock::Note& note : block.notes) {
+    write_grasps_until(note.grasps_before);
+    if (!note.error) {
+      formatted.add_message().warning = note.warning;
+      continue;
+    }
+    formatted.add_message().error = note.error->message;
+    if (keep_going) {
+      rows->write_error(*note.error);
+      formatted.end_row();
+    }
+  }
+  write_grasps_until(block.count);
+  formatted.input_bytes_through = block.input_bytes_through;
+}
+
+struct ParallelRun {
+  io::ReadOutcome outcome{};
+  bool had_bad_record{false};
+};
+
+ParallelRun classify_in_parallel(const ClassifyOptions& options, std::size_t threads,
+                                 const io::InputFile& input, io::InputFormat input_format,
+                                 io::ResultWriter& writer, io::OutputSink& sink,
+                                 io::OutputFormat format, ProgressLine& progress) {
+  std::atomic<bool> stopped{false};
+  BlockWriter<io::ResultWriter> block_writer(writer, sink, options.keep_going);
+  io::OrderedBlockStages<GraspBlock, FormattedBlock> stages;
+  stages.make_worker = [format, keep_going = options.keep_going]() {
+    return std::function<void(const GraspBlock&, FormattedBlock&)>(
+        [format, keep_going](const GraspBlock& block, FormattedBlock& formatted) {
+          classify_block(block, format, keep_going, formatted);
+        });
+  };
+  // The progress line is drawn where the messages are written, on the writer thread, and
+  // counts what has been written: the input read ahead is not done yet.
+  std::uint64_t bytes_written_through = 0;
+  progress.measure_bytes_with([&bytes_written_through] { return bytes_written_through; });
+  stages.write = [&](FormattedBlock& block) {
+    const bool go_on = block_writer.write(block);
+    bytes_written_through = block.input_bytes_through;
+    progress.count(block.row_ends.size());
+    if (go_on) return true;
+    stopped = true;
+    return false;
+  };
+  stages.before_waiting = [&sink, &progress] {
+    sink.flush();
+    progress.check();
+  };
+
+  ParallelRun run;
+  {
+    // Enough blocks in flight to keep every worker busy while the writer writes one.
+    io::OrderedBlockRun<GraspBlock, FormattedBlock> blocks(threads, 4 * threads, stages);
+    GraspBlockFiller filler(blocks, options.keep_going);
+    // The reader hands over what it has before it waits for input; it does not flush, as
+    // the writer thread owns the output. Once the writer has stopped the run, the reader
+    // stops waiting for a pipe that has nothing more yet.
+    io::LineReader reader(input.fd(), [&filler] { filler.hand_over(); });
+    reader.set_wait(wait_for_input_unless_stopped(input.fd(), stopped));
+    filler.set_bytes_consumed([&reader] { return reader.bytes_consumed(); });
+    run.outcome = io::read_grasps(reader, input_format, input.name(), filler);
+    filler.hand_over();
+    if (!blocks.finish()) run.outcome = io::ReadOutcome{io::ReadOutcome::Kind::stopped, {}};
+  }
+  progress.finish();  // before bytes_written_through goes
+  run.had_bad_record = block_writer.had_bad_record();
+  return run;
+}
+
 std::optional<double> parse_flag(const std::optional<std::string>& text, std::string_view flag,
                                  bool angle, int& status) {
   if (!text) return std::nullopt;
@@ -88,8 +273,9 @@ int classify_one(const ClassifyOptions& options) {
                 " (or --input FILE); see iglic classify --help");
     return kUsageError;
   }
-  if (options.keep_going) {
-    print_error("--keep-going applies to --input only");
+  if (options.keep_going || options.threads) {
+    print_error(std::string(options.keep_going ? "--keep-going" : "--threads") +
+                " applies to --input only");
     return kUsageError;
   }
   io::OutputFormat format = io::OutputFormat::text;
@@ -158,24 +344,35 @@ int classify_stream(const ClassifyOptions& options) {
 
   io::OutputSink sink(target.fd());
   ProgressLine progress("classify", "rows", input, options.quiet);
-  // Flush before waiting for input, so a pipeline sees each row as soon as it is done.
-  io::LineReader reader(input.fd(), [&sink, &progress] {
-    sink.flush();
-    progress.check();
-  });
-  progress.measure_bytes_with([&reader] { return reader.bytes_consumed(); });
   progress.make_way_for(sink, target.fd());
   const auto writer = io::make_result_writer(format, sink, options.keep_going);
-  ClassifyingVisitor visitor(*writer, sink, options.keep_going, progress);
+  const std::size_t threads =
+      options.threads.value_or(std::max<std::size_t>(1, std::thread::hardware_concurrency()));
+  io::ReadOutcome outcome;
+  bool had_bad_record = false;
   if (!options.no_header) writer->begin();
-  const io::ReadOutcome outcome =
-      io::read_grasps(reader, *input_format, input.name(), visitor);
+  if (threads > 1) {
+    ParallelRun run = classify_in_parallel(options, threads, input, *input_format, *writer,
+                                           sink, format, progress);
+    outcome = std::move(run.outcome);
+    had_bad_record = run.had_bad_record;
+  } else {
+    // Flush before waiting for input, so a pipeline sees each row as soon as it is done.
+    io::LineReader reader(input.fd(), [&sink, &progress] {
+      sink.flush();
+      progress.check();
+    });
+    progress.measure_bytes_with([&reader] { return reader.bytes_consumed(); });
+    ClassifyingVisitor visitor(*writer, sink, options.keep_going, progress);
+    outcome = io::read_grasps(reader, *input_format, input.name(), visitor);
+    had_bad_record = visitor.had_bad_record();
+  }
   writer->end();
   progress.finish();
 
   sink.flush();  // what was written comes out before any message about the input
-  int status = visitor.had_bad_record() ? kBadInputData : kSuccess;
-  bool complete = !visitor.had_bad_record() || options.keep_going;
+  int status = had_bad_record ? kBadInputData : kSuccess;
+  bool complete = !had_bad_record || options.keep_going;
   if (const auto failure = report_read_failure(outcome)) {
     status = *failure;
     complete = false;
@@ -225,6 +422,13 @@ Subcommand add_classify_command(CLI::App& app) {
   command.add_flag("--keep-going", options->keep_going,
                    "With --input: give a bad record an output row with outcome 'error' and go "
                    "on (the exit status is still 2)");
+  command.add_option("--threads", options->threads,
+                     "With --input: classify on N threads, 1 to 256 (default: one per core; 1 "
+                     "reads, classifies and writes each grasp in turn). Output and messages "
+                     "are the same for any N; rows still come out as soon as their block of "
+                     "input is done")
+      ->check(whole_number_from(1, 256))
+      ->type_name("N");
   command.add_flag("--no-header", options->no_header,
                    "CSV output without its header row: for the shards of a parallel run after "
                    "the first, or rows to append");

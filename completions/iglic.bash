@@ -24,7 +24,7 @@ _iglic_options() {
   case $1 in
     classify)
       echo "-h --help --psi1 --psi2 --ratio --tg-ratio -i --input --input-format -f --format" \
-           "-o --output --keep-going --no-header -q --quiet" ;;
+           "-o --output --keep-going --threads --no-header -q --quiet" ;;
     plot)
       echo "-h --help --input-format $images --title --ratios --degrees --shade --objects" \
            "--keep-going -q --quiet" ;;

@@ -78,6 +78,7 @@ target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render
 iglic_add_test(cli_tests
   SOURCES cli/analyze_command_test.cc
           cli/analyze_threads_test.cc
+          cli/classify_threads_test.cc
           cli/bad_input_corpus_test.cc
           cli/classify_command_test.cc
           cli/messages_test.cc

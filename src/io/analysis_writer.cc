@@ -8,6 +8,7 @@
 #include "iglic/io/analysis_fields.h"
 #include "iglic/io/explain.h"
 #include "text_escapes.h"
+#include "writer_output.h"
 
 namespace iglic::io {
 namespace {
@@ -120,26 +121,10 @@ void append_csv_cells(std::string& out, const auto& row) {
   }
 }
 
-// Where a writer's text goes: a sink's buffer, flushed as it fills, or, for a row writer,
-// a string that holds bare rows (no header, nothing between or around them).
-class Output {
- public:
-  explicit Output(OutputSink& sink) : out_(sink.buffer()), sink_(&sink) {}
-  explicit Output(std::string& rows) : out_(rows) {}
-  std::string& text() { return out_; }
-  bool rows_only() const { return sink_ == nullptr; }
-  void maybe_flush() {
-    if (sink_ != nullptr) sink_->maybe_flush();
-  }
-
- private:
-  std::string& out_;
-  OutputSink* sink_{nullptr};
-};
-
 class CsvWriter : public AnalysisWriter {
  public:
-  CsvWriter(Output output, bool error_column) : output_(output), error_column_(error_column) {}
+  CsvWriter(WriterOutput output, bool error_column)
+      : output_(output), error_column_(error_column) {}
   void begin() override {
     if (!output_.rows_only()) append_csv_header(output_.text(), error_column_);
   }
@@ -166,7 +151,7 @@ class CsvWriter : public AnalysisWriter {
   }
 
  private:
-  Output output_;
+  WriterOutput output_;
   bool error_column_;
 };
 
@@ -275,7 +260,7 @@ void append_json_error(std::string& out, const RecordError& error) {
 
 class JsonLinesWriter : public AnalysisWriter {
  public:
-  explicit JsonLinesWriter(Output output) : output_(output) {}
+  explicit JsonLinesWriter(WriterOutput output) : output_(output) {}
   void write(const ObjectAnalysis& analysis) override {
     append_json_record(output_.text(), analysis);
     output_.text() += '\n';
@@ -292,13 +277,13 @@ class JsonLinesWriter : public AnalysisWriter {
   }
 
  private:
-  Output output_;
+  WriterOutput output_;
 };
 
 // {"analyses": [ ... ]}, one record a line, so it streams like the others.
 class JsonDocumentWriter : public AnalysisWriter {
  public:
-  explicit JsonDocumentWriter(Output output) : output_(output) {}
+  explicit JsonDocumentWriter(WriterOutput output) : output_(output) {}
   void begin() override {
     if (!output_.rows_only()) output_.text().append("{\"analyses\": [");
   }
@@ -327,13 +312,13 @@ class JsonDocumentWriter : public AnalysisWriter {
     output_.text().append(first_ ? "\n" : ",\n");
     first_ = false;
   }
-  Output output_;
+  WriterOutput output_;
   bool first_{true};
 };
 
 class TextWriter : public AnalysisWriter {
  public:
-  explicit TextWriter(Output output) : output_(output) {}
+  explicit TextWriter(WriterOutput output) : output_(output) {}
   void write(const ObjectAnalysis& analysis) override {
     separate();
     output_.text().append(explain_object_analysis(analysis));
@@ -356,11 +341,11 @@ class TextWriter : public AnalysisWriter {
     if (!first_) output_.text() += '\n';
     first_ = false;
   }
-  Output output_;
+  WriterOutput output_;
   bool first_{true};
 };
 
-std::unique_ptr<AnalysisWriter> make_writer(OutputFormat format, Output output,
+std::unique_ptr<AnalysisWriter> make_writer(OutputFormat format, WriterOutput output,
                                             bool error_column) {
   switch (format) {
     case OutputFormat::text: return std::make_unique<TextWriter>(output);
@@ -375,12 +360,12 @@ std::unique_ptr<AnalysisWriter> make_writer(OutputFormat format, Output output,
 
 std::unique_ptr<AnalysisWriter> make_analysis_writer(OutputFormat format, OutputSink& sink,
                                                      bool error_column) {
-  return make_writer(format, Output(sink), error_column);
+  return make_writer(format, WriterOutput(sink), error_column);
 }
 
 std::unique_ptr<AnalysisWriter> make_analysis_row_writer(OutputFormat format, std::string& rows,
                                                          bool error_column) {
-  return make_writer(format, Output(rows), error_column);
+  return make_writer(format, WriterOutput(rows), error_column);
 }
 
 }  // namespace iglic::io

@@ -9,6 +9,7 @@
 #include "iglic/io/record_fields.h"
 #include "iglic/io/text_quote.h"
 #include "text_escapes.h"
+#include "writer_output.h"
 
 namespace iglic::io {
 namespace {
@@ -55,36 +56,43 @@ void append_csv_cells(std::string& out, const auto& row) {
 
 class CsvWriter : public ResultWriter {
  public:
-  CsvWriter(OutputSink& sink, bool error_column) : sink_(sink), error_column_(error_column) {}
+  CsvWriter(WriterOutput output, bool error_column)
+      : output_(output), error_column_(error_column) {}
 
   void begin() override {
-    std::string& out = sink_.buffer();
+    if (output_.rows_only()) return;
+    std::string& out = output_.text();
     append_csv_cells(out, HeaderRow{});
     if (error_column_) out.append(",").append(kErrorField);
     out += '\n';
   }
 
   void write(const GraspInput& input, const LiftabilityResult& result) override {
-    std::string& out = sink_.buffer();
+    std::string& out = output_.text();
     append_csv_cells(out, ResultRow{input, result});
     if (error_column_) out += ',';
     out += '\n';
-    sink_.maybe_flush();
+    output_.maybe_flush();
   }
 
   void write_error(const RecordError& error) override {
-    std::string& out = sink_.buffer();
+    std::string& out = output_.text();
     append_csv_cells(out, ErrorRow{error});
     if (error_column_) {
       out += ',';
       append_csv_text(out, error.message);
     }
     out += '\n';
-    sink_.maybe_flush();
+    output_.maybe_flush();
+  }
+
+  void write_formatted(std::string_view row) override {
+    output_.text().append(row);
+    output_.maybe_flush();
   }
 
  private:
-  OutputSink& sink_;
+  WriterOutput output_;
   bool error_column_;
 };
 
@@ -136,71 +144,102 @@ void append_json_error(std::string& out, const RecordError& error) {
 
 class JsonLinesWriter : public ResultWriter {
  public:
-  explicit JsonLinesWriter(OutputSink& sink) : sink_(sink) {}
+  explicit JsonLinesWriter(WriterOutput output) : output_(output) {}
   void write(const GraspInput& input, const LiftabilityResult& result) override {
-    append_json_record(sink_.buffer(), input, result);
-    sink_.buffer() += '\n';
-    sink_.maybe_flush();
+    append_json_record(output_.text(), input, result);
+    output_.text() += '\n';
+    output_.maybe_flush();
   }
   void write_error(const RecordError& error) override {
-    append_json_error(sink_.buffer(), error);
-    sink_.buffer() += '\n';
-    sink_.maybe_flush();
+    append_json_error(output_.text(), error);
+    output_.text() += '\n';
+    output_.maybe_flush();
+  }
+  void write_formatted(std::string_view row) override {
+    output_.text().append(row);
+    output_.maybe_flush();
   }
 
  private:
-  OutputSink& sink_;
+  WriterOutput output_;
 };
 
 // {"grasps": [ ... ]}, one record a line, so it streams like the others and still reads
 // back as the input of `classify` and `plot`.
 class JsonDocumentWriter : public ResultWriter {
  public:
-  explicit JsonDocumentWriter(OutputSink& sink) : sink_(sink) {}
-  void begin() override { sink_.buffer().append("{\"grasps\": ["); }
+  explicit JsonDocumentWriter(WriterOutput output) : output_(output) {}
+  void begin() override {
+    if (!output_.rows_only()) output_.text().append("{\"grasps\": [");
+  }
   void write(const GraspInput& input, const LiftabilityResult& result) override {
     separate();
-    append_json_record(sink_.buffer(), input, result);
-    sink_.maybe_flush();
+    append_json_record(output_.text(), input, result);
+    output_.maybe_flush();
   }
   void write_error(const RecordError& error) override {
     separate();
-    append_json_error(sink_.buffer(), error);
-    sink_.maybe_flush();
+    append_json_error(output_.text(), error);
+    output_.maybe_flush();
   }
-  void end() override { sink_.buffer().append(first_ ? "]}\n" : "\n]}\n"); }
+  void write_formatted(std::string_view row) override {
+    separate();
+    output_.text().append(row);
+    output_.maybe_flush();
+  }
+  void end() override {
+    if (!output_.rows_only()) output_.text().append(first_ ? "]}\n" : "\n]}\n");
+  }
 
  private:
   void separate() {
-    sink_.buffer().append(first_ ? "\n" : ",\n");
+    if (output_.rows_only()) return;
+    output_.text().append(first_ ? "\n" : ",\n");
     first_ = false;
   }
-  OutputSink& sink_;
+  WriterOutput output_;
   bool first_{true};
 };
 
 class TextWriter : public ResultWriter {
  public:
-  explicit TextWriter(OutputSink& sink) : sink_(sink) {}
+  explicit TextWriter(WriterOutput output) : output_(output) {}
   void write(const GraspInput& input, const LiftabilityResult& result) override {
     separate();
-    sink_.buffer().append(explain_classification(input, result));
-    sink_.maybe_flush();
+    output_.text().append(explain_classification(input, result));
+    output_.maybe_flush();
   }
   void write_error(const RecordError& error) override {
     separate();
-    sink_.buffer().append("error: " + error.message + "\noutcome: error\n");
-    sink_.maybe_flush();
+    output_.text().append("error: " + error.message + "\noutcome: error\n");
+    output_.maybe_flush();
+  }
+  void write_formatted(std::string_view row) override {
+    separate();
+    output_.text().append(row);
+    output_.maybe_flush();
   }
 
  private:
   void separate() {
-    if (!first_) sink_.buffer() += '\n';
+    if (output_.rows_only()) return;
+    if (!first_) output_.text() += '\n';
     first_ = false;
   }
-  OutputSink& sink_;
+  WriterOutput output_;
   bool first_{true};
 };
+
+std::unique_ptr<ResultWriter> make_writer(OutputFormat format, WriterOutput output,
+                                          bool error_column) {
+  switch (format) {
+    case OutputFormat::text: return std::make_unique<TextWriter>(output);
+    case OutputFormat::csv: return std::make_unique<CsvWriter>(output, error_column);
+    case OutputFormat::jsonl: return std::make_unique<JsonLinesWriter>(output);
+    case OutputFormat::json: return std::make_unique<JsonDocumentWriter>(output);
+  }
+  return nullptr;
+}
 
 }  // namespace
 
@@ -223,13 +262,12 @@ OutputFormat output_format_for(InputFormat format) {
 
 std::unique_ptr<ResultWriter> make_result_writer(OutputFormat format, OutputSink& sink,
                                                  bool error_column) {
-  switch (format) {
-    case OutputFormat::text: return std::make_unique<TextWriter>(sink);
-    case OutputFormat::csv: return std::make_unique<CsvWriter>(sink, error_column);
-    case OutputFormat::jsonl: return std::make_unique<JsonLinesWriter>(sink);
-    case OutputFormat::json: return std::make_unique<JsonDocumentWriter>(sink);
-  }
-  return nullptr;
+  return make_writer(format, WriterOutput(sink), error_column);
+}
+
+std::unique_ptr<ResultWriter> make_result_row_writer(OutputFormat format, std::string& rows,
+                                                     bool error_column) {
+  return make_writer(format, WriterOutput(rows), error_column);
 }
 
 }  // namespace iglic::io

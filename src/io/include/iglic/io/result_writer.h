@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "iglic/core/liftability.h"
@@ -28,6 +29,9 @@ class ResultWriter {
   virtual void write(const GraspInput& input, const LiftabilityResult& result) = 0;
   /// A record that could not be read: outcome `error` and its message.
   virtual void write_error(const RecordError& error) = 0;
+  /// A row that a row writer of the same format (make_result_row_writer) wrote, with what
+  /// this writer puts between rows.
+  virtual void write_formatted(std::string_view row) = 0;
   /// After the last record, also when the run stops early, so a JSON document is closed.
   virtual void end() {}
 };
@@ -36,5 +40,12 @@ class ResultWriter {
 /// --keep-going, where rows may carry errors).
 std::unique_ptr<ResultWriter> make_result_writer(OutputFormat format, OutputSink& sink,
                                                  bool error_column);
+
+/// A writer of bare rows, appended to `rows` as make_result_writer's writer would write
+/// them but without a header, separators or a document's opening and closing: rows
+/// formatted on a worker thread, for a writer of the same format to give write_formatted,
+/// in order.
+std::unique_ptr<ResultWriter> make_result_row_writer(OutputFormat format, std::string& rows,
+                                                     bool error_column);
 
 }  // namespace iglic::io

@@ -1,0 +1,106 @@
+#pragma once
+// What analyze's and classify's parallel paths share: a block's rows, formatted on a worker
+// thread, and its messages between them, written on the writer thread in input order as
+// the one-thread path would have written them (iglic/io/ordered_blocks.h): the same bytes,
+// the same messages in the same order, the same stop at the first bad record without
+// --keep-going, and failed output stopping the run after the same row.
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "iglic/io/streams.h"
+#include "iglic/io/unknown_key_warnings.h"
+#include "bad_records.h"
+
+namespace iglic::cli {
+
+/// What a block says between its rows, and after how many of them.
+struct BlockMessage {
+  std::size_t rows_before{};
+  std::optional<std::string> error{};    ///< A bad record's message.
+  std::optional<std::string> warning{};  ///< A warning already decided on.
+  io::UnknownKeyWarning unknown_key{};   ///< Neither: a warning still to decide on.
+};
+
+/// A block's rows, formatted, end to end, and its messages between them.
+struct FormattedBlock {
+  std::string rows{};
+  std::vector<std::size_t> row_ends{};
+  std::vector<BlockMessage> messages{};
+  std::uint64_t input_bytes_through{};  ///< How far into the input the block ends.
+
+  void clear() {
+    rows.clear();
+    row_ends.clear();
+    messages.clear();
+  }
+  /// Ends the row just appended to `rows`.
+  void end_row() { row_ends.push_back(rows.size()); }
+  /// A message after the rows so far.
+  BlockMessage& add_message() {
+    messages.push_back({row_ends.size(), std::nullopt, std::nullopt, {}});
+    return messages.back();
+  }
+};
+
+/// On the writer thread: a block's rows and messages, through `writer` (a ResultWriter or
+/// an AnalysisWriter, whose write_formatted takes a row writer's rows).
+template <class Writer>
+class BlockWriter {
+ public:
+  BlockWriter(Writer& writer, io::OutputSink& sink, bool keep_going)
+      : writer_(writer), sink_(sink), bad_records_(sink, keep_going),
+        warnings_([this](std::string_view message) { bad_records_.warn(message); }) {}
+
+  /// False where the run stops: a bad record without --keep-going, or failed output.
+  bool write(const FormattedBlock& block) {
+    written_ = 0;
+    start_ = 0;
+    for (const BlockMessage& message : block.messages) {
+      if (!write_rows(block, message.rows_before)) return false;
+      if (message.error) {
+        if (!bad_records_.report(*message.error)) return false;
+      } else if (message.warning) {
+        bad_records_.warn(*message.warning);
+      } else {
+        warnings_.warn(message.unknown_key.key, message.unknown_key.place,
+                       message.unknown_key.message);
+      }
+    }
+    return write_rows(block, block.row_ends.size());
+  }
+  bool had_bad_record() const { return bad_records_.seen(); }
+
+ private:
+  // Row by row, so that failed output stops the run after the same row as on one thread.
+  bool write_rows(const FormattedBlock& block, std::size_t until) {
+    for (; written_ < until; ++written_) {
+      const std::size_t end = block.row_ends[written_];
+      writer_.write_formatted(std::string_view(block.rows).substr(start_, end - start_));
+      start_ = end;
+      if (sink_.failed()) return false;
+    }
+    return true;
+  }
+
+  Writer& writer_;
+  io::OutputSink& sink_;
+  BadRecordPolicy bad_records_;
+  io::UnknownKeyWarnings warnings_;
+  std::size_t written_{0};
+  std::size_t start_{0};
+};
+
+/// For LineReader::set_wait on a parallel run's input `fd`: waits until it is readable,
+/// and returns false, so that reading ends, once `stopped` (the writer has stopped the run:
+/// a bad record, failed output), so that the run ends as promptly as on one thread even
+/// where a pipe has nothing more yet.
+std::function<bool()> wait_for_input_unless_stopped(int fd, const std::atomic<bool>& stopped);
+
+}  // namespace iglic::cli
