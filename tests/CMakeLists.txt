@@ -54,6 +54,7 @@ iglic_add_test(io_tests
           io/object_reader_test.cc
           io/ordered_blocks_test.cc
           io/grasp_record_reader_test.cc
+          io/plain_json_lines_test.cc
           io/json_stream_test.cc
           io/record_fields_test.cc
           io/result_writer_test.cc

@@ -1,6 +1,9 @@
 #include "grasp_record_reader.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cstdint>
+#include <system_error>
 #include <vector>
 
 #include "csv_table.h"
@@ -41,6 +44,58 @@ void store_cells(const CsvTable& table, const std::vector<const RecordField*>& f
       record.fail(where() + ": " + quote_for_message(cell) + " is not valid UTF-8");
     }
   }
+}
+
+// Whitespace inside a line of JSON Lines (its end of line is cut off already).
+bool is_json_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// Advances `at` past a JSON number, -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?; false
+// where there is none. `integer` says whether it has neither fraction nor exponent.
+bool take_json_number(const char*& at, const char* end, bool& integer) {
+  const char* p = at;
+  if (p < end && *p == '-') ++p;
+  if (p == end || !is_digit(*p)) return false;
+  if (*p++ != '0') {
+    while (p < end && is_digit(*p)) ++p;
+  }
+  integer = true;
+  if (p < end && *p == '.') {
+    integer = false;
+    if (++p == end || !is_digit(*p)) return false;
+    while (p < end && is_digit(*p)) ++p;
+  }
+  if (p < end && (*p == 'e' || *p == 'E')) {
+    integer = false;
+    if (++p < end && (*p == '+' || *p == '-')) ++p;
+    if (p == end || !is_digit(*p)) return false;
+    while (p < end && is_digit(*p)) ++p;
+  }
+  at = p;
+  return true;
+}
+
+// Advances `at` past a key of the shape record fields have, "[A-Za-z0-9_]+"; its text.
+std::optional<std::string_view> take_plain_key(const char*& at, const char* end) {
+  if (at == end || *at != '"') return std::nullopt;
+  const char* start = ++at;
+  while (at < end && (is_digit(*at) || (*at >= 'a' && *at <= 'z') || (*at >= 'A' && *at <= 'Z') ||
+                      *at == '_')) {
+    ++at;
+  }
+  if (at == start || at == end || *at != '"') return std::nullopt;
+  return std::string_view(start, static_cast<std::size_t>(at++ - start));
+}
+
+// Advances `at` past a string of printable ASCII without escapes, which means what it
+// says; its text, without the quotes.
+std::optional<std::string_view> take_plain_string(const char*& at, const char* end) {
+  if (at == end || *at != '"') return std::nullopt;
+  const char* start = ++at;
+  while (at < end && *at != '"' && *at != '\\' && *at >= 0x20 && *at < 0x7f) ++at;
+  if (at == end || *at != '"') return std::nullopt;
+  return std::string_view(start, static_cast<std::size_t>(at++ - start));
 }
 
 }  // namespace
@@ -186,6 +241,79 @@ bool GraspJsonReader::hand_over_unreadable(std::string place, std::string proble
   RecordError error;
   error.message = record_place(place) + ": " + problem;
   return visitor_.on_record_error(error);
+}
+
+std::optional<bool> GraspJsonReader::read_plain_line(std::string_view line) {
+  const char* at = line.data();
+  const char* const end = line.data() + line.size();
+  const auto skip_space = [&] {
+    while (at < end && is_json_space(*at)) ++at;
+  };
+  // Places are worded only for messages, and a line with anything to say goes the
+  // stream's way: here they are never used.
+  const auto no_place = [] { return std::string(); };
+  skip_space();
+  if (at == end || *at++ != '{') return std::nullopt;
+  record_.clear();
+  std::uint32_t seen = 0;
+  static_assert(kRecordFields.size() <= 32);
+  while (true) {
+    skip_space();
+    const std::optional<std::string_view> key = take_plain_key(at, end);
+    if (!key) return std::nullopt;  // not a plain key, or {} (missing fields)
+    skip_space();
+    if (at == end || *at++ != ':') return std::nullopt;
+    skip_space();
+    // Unknown keys and keys given twice have something to say.
+    const RecordField* field = record_field_named(*key);
+    if (field == nullptr) return std::nullopt;
+    const std::uint32_t bit = std::uint32_t{1} << field_index(*field);
+    if ((seen & bit) != 0) return std::nullopt;
+    seen |= bit;
+    const bool read = field->input != FieldInput::none;  // classify's output fields: passed over
+    if (at == end) return std::nullopt;
+    if (*at == '"') {
+      const std::optional<std::string_view> text = take_plain_string(at, end);
+      if (!text) return std::nullopt;
+      if (read && field->type == FieldType::text) {
+        record_.store_text(*field, *text);
+      } else if (read && field->type == FieldType::angle) {
+        record_.parse_and_store(*field, *text, no_place);
+      } else if (read) {
+        return std::nullopt;  // a number written as a string: an error
+      }
+    } else if (line.substr(static_cast<std::size_t>(at - line.data())).starts_with("null")) {
+      at += 4;
+      if (read && field->input != FieldInput::optional) return std::nullopt;
+    } else {
+      const char* const start = at;
+      bool integer = false;
+      if (!take_json_number(at, end, integer)) return std::nullopt;
+      if (read) {
+        if (field->type == FieldType::text) return std::nullopt;
+        double value = 0.0;
+        const auto [stop, error] = std::from_chars(start, at, value);
+        // Out of range (1e400, 1e-400) is the stream's to word or to round.
+        if (error != std::errc() || stop != at) return std::nullopt;
+        // The stream reads -0 as the integer 0, which is the double +0.
+        if (integer && value == 0.0) value = 0.0;
+        record_.store_number(*field, value, std::string_view(start, static_cast<std::size_t>(at - start)),
+                             no_place);
+      }
+    }
+    if (record_.failed()) return std::nullopt;
+    skip_space();
+    if (at == end) return std::nullopt;
+    if (*at == '}') break;
+    if (*at++ != ',') return std::nullopt;
+  }
+  ++at;
+  skip_space();
+  if (at != end) return std::nullopt;
+  const GraspInput* input = record_.finish(no_place, [](const RecordField&) { return std::string(); });
+  if (input == nullptr) return std::nullopt;
+  ++record_number_;
+  return visitor_.on_grasp(*input);
 }
 
 void GraspJsonReader::warn_about_unknown_key(std::string_view key, const JsonPosition& position) {

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -111,6 +112,16 @@ class GraspJsonReader final : public JsonRecordReader {
   void end_record(const JsonPath& path, const JsonPosition& position) override;
   bool hand_over() override;
   bool hand_over_unreadable(std::string place, std::string problem) override;
+  /// A line that is one flat grasp object with known keys, each once, and values that are
+  /// numbers, plain strings (printable ASCII, no escapes) or null, and that make a valid
+  /// grasp: read straight with from_chars, as fast as a CSV row. Anything else, a bad
+  /// record or a warning above all, is left to the stream, which words it.
+  std::optional<bool> read_plain_line(std::string_view line) override;
+
+  /// For a block of JSON Lines read apart from the lines before it: how many records came
+  /// before (a record a line that is not blank), so that records are numbered in the
+  /// input as a whole.
+  void set_records_before(std::size_t records) { record_number_ = records; }
 
  private:
   // `position` and the record's number: `grasps.json:3:12: grasp 2`.

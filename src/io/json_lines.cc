@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
@@ -20,6 +21,7 @@ using Json = nlohmann::json;
 // the next line starts afresh. Returns false where the reader stops.
 bool read_json_line(StreamHandler& handler, JsonRecordReader& records, std::string_view line,
                     std::size_t line_number) {
+  if (const std::optional<bool> handled = records.read_plain_line(line)) return *handled;
   handler.start_line(line_number);
   return Json::sax_parse(line.begin(), line.end(), &handler)
              ? records.hand_over()

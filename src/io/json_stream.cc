@@ -89,4 +89,6 @@ void UnknownKeyWarnings::warn(std::string_view key, std::string_view place,
 
 void JsonRecordReader::end_container(JsonContainer, const JsonPath&, const JsonPosition&) {}
 
+std::optional<bool> JsonRecordReader::read_plain_line(std::string_view) { return std::nullopt; }
+
 }  // namespace iglic::io

@@ -128,6 +128,12 @@ class JsonRecordReader {
 
   /// Hands over the record last ended. Returns false to stop reading.
   virtual bool hand_over() = 0;
+  /// A whole line of JSON Lines, not blank, before the stream parses it: a reader that
+  /// reads the common shape of its records faster than the stream's walk reads and hands
+  /// over the record here, and returns what hand_over() would have; it returns nothing,
+  /// having changed nothing, where the line is not of that shape or is bad in any way,
+  /// and the stream reads the line as usual. By default, nothing.
+  virtual std::optional<bool> read_plain_line(std::string_view line);
   /// Hands over, as a bad record, what was read where a record belongs but is none: not
   /// an object, or a line of broken JSON: at `place`, `problem`, as for fault(). Returns
   /// false to stop reading.
