@@ -5,10 +5,12 @@
 // chunks of the input on N threads. Nothing is checked, nothing is said about bad input:
 // it is a yardstick for iglic's own reading, checking and writing, not a tool.
 //
-// Usage: iglic_classify_limit [--threads N] [--to-chars] < grasps.csv > results.csv
+// Usage: iglic_classify_limit [--threads N] [--to-chars] [FILE] > results.csv
+//   FILE        the input (default: standard input)
 //   --to-chars  shortest digits by std::to_chars rather than iglic's append_number
 //               (Dragonbox where the build has fmt), to show what each costs.
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <charconv>
@@ -90,6 +92,7 @@ void write_all(const std::string& text) {
 
 int main(int argc, char** argv) {
   std::size_t threads = 1;
+  int input = STDIN_FILENO;
   for (int i = 1; i < argc; ++i) {
     const std::string_view argument = argv[i];
     if (argument == "--to-chars") {
@@ -97,8 +100,14 @@ int main(int argc, char** argv) {
     } else if (argument == "--threads" && i + 1 < argc) {
       threads = std::strtoul(argv[++i], nullptr, 10);
       if (threads == 0) threads = 1;
+    } else if (input == STDIN_FILENO && !argument.starts_with("-")) {
+      input = ::open(argv[i], O_RDONLY);
+      if (input < 0) {
+        std::perror(argv[i]);
+        return 3;
+      }
     } else {
-      std::fputs("usage: iglic_classify_limit [--threads N] [--to-chars] < in.csv > out.csv\n",
+      std::fputs("usage: iglic_classify_limit [--threads N] [--to-chars] [FILE] > out.csv\n",
                  stderr);
       return 1;
     }
@@ -115,7 +124,7 @@ int main(int argc, char** argv) {
     while (filled < threads && !at_end) {
       std::string& chunk = chunks[filled];
       chunk.resize(kChunk);
-      const ssize_t n = ::read(STDIN_FILENO, chunk.data(), kChunk);
+      const ssize_t n = ::read(input, chunk.data(), kChunk);
       if (n <= 0) {
         at_end = true;
         chunk = std::move(pending);

@@ -1,55 +1,50 @@
 #!/usr/bin/env bash
-# Times whole-process chart drawing, median of several runs (hyperfine), on this machine:
-#   iglic chart                      the bare chart (the default family), PNG and SVG
-#   iglic plot, 10 grasps            PNG and SVG
-#   iglic plot, 100,000 grasps       PNG
-# and, for a side-by-side figure in the same run, the matplotlib yardstick
-# `iglic_peer.py plot` (PNG and SVG) when IGLIC_PEER names it, and its gnuplot script
-# (iglic_chart.gp beside it, or IGLIC_PEER_GNUPLOT) when gnuplot is installed.
-# PEER_PYTHON is the Python with numpy and matplotlib (default /usr/bin/python3).
-# Needs hyperfine (apt-get install hyperfine).
-# Usage: [IGLIC_PEER=path/to/iglic_peer.py] scripts/time-plot.sh [RUNS]   (default 15)
+# Times whole-process chart drawing on this machine, in one hyperfine run, median of RUNS
+# (default 9), with each job's peak memory and its ratio to what it is compared with:
+#   iglic chart                   the bare chart (the default family), PNG and SVG
+#   iglic plot, 10 grasps         PNG and SVG
+#   iglic plot, 100,000 grasps    PNG, SVG and PDF (a crowd)
+#   iglic plot, 1,000,000 grasps  PNG
+# and, in the same run:
+#   before      IGLIC_BEFORE=path/to/an/earlier/iglic, the same jobs
+#   matplotlib  IGLIC_PEER=path/to/iglic_peer.py, the yardstick's chart (PNG and SVG), and
+#   gnuplot     its gnuplot script (iglic_chart.gp beside it, or IGLIC_PEER_GNUPLOT) where
+#               gnuplot is installed
+# The outputs' sizes are listed after the table.
+# Usage: [IGLIC_BEFORE=...] [IGLIC_PEER=...] scripts/time-plot.sh [RUNS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-runs=${1:-15}
-command -v hyperfine > /dev/null || { echo "needs hyperfine: apt-get install hyperfine" >&2; exit 1; }
+runs=${1:-9}
+# shellcheck source=scripts/timing-common.sh
+source scripts/timing-common.sh
+timing_setup
 
-cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release > /dev/null
-cmake --build build/release -j "$(nproc)" --target iglic > /dev/null
-iglic=$PWD/build/release/iglic
-
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 scripts/random-grasps.sh 10 > "$work/g10.csv"
 scripts/random-grasps.sh 100000 > "$work/g100k.csv"
+scripts/random-grasps.sh 1000000 > "$work/g1m.csv"
 
-names=() commands=()
-add() { names+=("$1"); commands+=("$2"); }
-add "iglic chart png" "$iglic chart -o $work/chart.png"
-add "iglic chart svg" "$iglic chart -o $work/chart.svg"
-add "iglic plot 10 png" "$iglic plot $work/g10.csv -o $work/p10.png"
-add "iglic plot 10 svg" "$iglic plot $work/g10.csv -o $work/p10.svg"
-add "iglic plot 100k png" "$iglic plot $work/g100k.csv -o $work/p100k.png"
+jobs=("chart png|chart -o OUT.png" "chart svg|chart -o OUT.svg"
+      "plot 10 png|plot $work/g10.csv -o OUT.png" "plot 10 svg|plot $work/g10.csv -o OUT.svg"
+      "plot 100k png|plot $work/g100k.csv -o OUT.png" "plot 100k svg|plot $work/g100k.csv -o OUT.svg"
+      "plot 100k pdf|plot $work/g100k.csv -o OUT.pdf" "plot 1M png|plot $work/g1m.csv -o OUT.png")
+for job in "${jobs[@]}"; do
+  name=${job%%|*} arguments=${job#*|} file=${name// /-}
+  add "iglic $name" "$iglic ${arguments//OUT/$work/$file}"
+  if [ -n "$before" ]; then
+    add "before $name" "$before ${arguments//OUT/$work/before-$file}" "iglic $name"
+  fi
+done
 if [ -n "${IGLIC_PEER:-}" ]; then
-  python=${PEER_PYTHON:-/usr/bin/python3}
-  add "matplotlib png" "$python $IGLIC_PEER plot $work/peer.png"
-  add "matplotlib svg" "$python $IGLIC_PEER plot $work/peer.svg"
+  add "matplotlib png" "$peer_python $IGLIC_PEER plot $work/peer.png" "iglic chart png"
+  add "matplotlib svg" "$peer_python $IGLIC_PEER plot $work/peer.svg" "iglic chart svg"
   gnuplot_script=${IGLIC_PEER_GNUPLOT:-$(dirname "$IGLIC_PEER")/iglic_chart.gp}
   if command -v gnuplot > /dev/null && [ -f "$gnuplot_script" ]; then
-    add "gnuplot png" "gnuplot -e \"out='$work/gp.png'\" $gnuplot_script"
+    add "gnuplot png" "gnuplot -e \"out='$work/gp.png'\" $gnuplot_script" "iglic chart png"
   else
     echo "(gnuplot or its script not found: not timed)"
   fi
 fi
-
-args=()
-for i in "${!commands[@]}"; do args+=(-n "${names[$i]}" "${commands[$i]}"); done
-hyperfine -N --warmup 2 --runs "$runs" --export-json "$work/times.json" "${args[@]}" > /dev/null
-
-python3 - "$work/times.json" <<'PY'
-import json, sys
-times = json.load(open(sys.argv[1]))["results"]
-print(f"{'job':<22}{'median':>10}{'min':>10}{'max':>10}")
-for t in times:
-    print(f"{t['command']:<22}{t['median'] * 1e3:>8.1f}ms{t['min'] * 1e3:>8.1f}ms{t['max'] * 1e3:>8.1f}ms")
-PY
+echo "(ratio: the job's median over the named job's)"
+run_timings "$runs"
+echo "output sizes:"
+(cd "$work" && ls -l -- *.png *.svg *.pdf 2>/dev/null | awk '{printf "  %-24s %10d bytes\n", $9, $5}')
