@@ -3,8 +3,8 @@ project(iglic VERSION 0.1.0 DESCRIPTION "The Initial Grasp Liftability Chart" LA
 
 # Added to another project (add_subdirectory, FetchContent), iglic builds its core and no
 # more, leaves the parent's build type alone and finds only what the parts asked for need:
-# the core needs Eigen; io adds nlohmann-json; render adds Cairo, libpng and fontconfig;
-# the command adds CLI11; the tests add GoogleTest.
+# the core needs Eigen; io adds nlohmann-json; render adds Cairo, libpng, fontconfig and
+# FreeType; the command adds CLI11; the tests add GoogleTest.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -47,6 +47,7 @@ if(IGLIC_BUILD_RENDER)
   pkg_check_modules(iglic_cairo REQUIRED IMPORTED_TARGET cairo)
   pkg_check_modules(iglic_png REQUIRED IMPORTED_TARGET libpng)
   pkg_check_modules(iglic_fontconfig REQUIRED IMPORTED_TARGET fontconfig)
+  pkg_check_modules(iglic_freetype REQUIRED IMPORTED_TARGET freetype2)
 endif()
 if(IGLIC_BUILD_CLI)
   find_package(CLI11 REQUIRED)
@@ -68,7 +69,7 @@ endif()
 
 # Layers, each a library with its own include root (src/<layer>/include, headers included
 # as "iglic/<layer>/..."), its sources private, and links in one direction only:
-#   core (Eigen) <- figure <- render (Cairo, libpng, fontconfig)
+#   core (Eigen) <- figure <- render (Cairo, libpng, fontconfig, FreeType)
 #   core <- io (nlohmann-json)          cli (CLI11) -> all
 # A layer cannot reach the headers of a layer it does not link, and the libraries it must
 # not use are shadowed by guard headers that stop the compile (src/layer_guards.cmake).
@@ -175,6 +176,7 @@ if(IGLIC_BUILD_RENDER)
     src/render/chart_inset_painter.cc
     src/render/chart_painter.cc
     src/render/chart_renderer.cc
+    src/render/font_faces.cc
     src/render/diagram_symbols.cc
     src/render/object_diagram_drawing.cc
     src/render/object_diagram_labels.cc
@@ -186,7 +188,29 @@ if(IGLIC_BUILD_RENDER)
   target_include_directories(iglic_render PRIVATE src/render)
   target_link_libraries(iglic_render PUBLIC iglic_figure
                         PRIVATE PkgConfig::iglic_cairo PkgConfig::iglic_png
-                                PkgConfig::iglic_fontconfig)
+                                PkgConfig::iglic_fontconfig PkgConfig::iglic_freetype)
+  # The chart's font files, as fontconfig finds them here, for the renderer to load
+  # straight through FreeType without starting fontconfig (src/render/font_faces.cc); a
+  # file not found leaves the renderer to fontconfig.
+  find_program(IGLIC_FC_MATCH fc-match)
+  foreach(style IN ITEMS regular bold)
+    set(pattern "DejaVu Sans")
+    if(style STREQUAL "bold")
+      set(pattern "DejaVu Sans:bold")
+    endif()
+    set(file "")
+    if(IGLIC_FC_MATCH)
+      execute_process(COMMAND ${IGLIC_FC_MATCH} -f "%{file}" "${pattern}"
+                      OUTPUT_VARIABLE file ERROR_QUIET RESULT_VARIABLE failed)
+      if(failed OR NOT file MATCHES "DejaVuSans(-Bold)?\\.ttf$")
+        set(file "")
+      endif()
+    endif()
+    string(TOUPPER "${style}" upper)
+    set(IGLIC_${upper}_FONT_FILE "${file}" CACHE FILEPATH "The chart's ${style} font file")
+  endforeach()
+  set_source_files_properties(src/render/font_faces.cc PROPERTIES COMPILE_DEFINITIONS
+    "IGLIC_FONT_FILE=\"${IGLIC_REGULAR_FONT_FILE}\";IGLIC_BOLD_FONT_FILE=\"${IGLIC_BOLD_FONT_FILE}\"")
 endif()
 
 # The command line.

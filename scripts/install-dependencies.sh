@@ -5,7 +5,8 @@ set -euo pipefail
 
 packages=(
   cmake g++ make pkg-config
-  libeigen3-dev libcairo2-dev libpng-dev libfontconfig-dev libcli11-dev nlohmann-json3-dev
+  libeigen3-dev libcairo2-dev libpng-dev libfontconfig-dev libfreetype-dev libcli11-dev
+  nlohmann-json3-dev
   libfmt-dev                                # Dragonbox, for the shortest digits of numbers
   googletest libgtest-dev libbenchmark-dev
   fonts-dejavu-core

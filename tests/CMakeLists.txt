@@ -69,6 +69,7 @@ iglic_add_test(render_tests
   SOURCES render/canvas_test.cc
           render/chart_layout_test.cc
           render/chart_renderer_test.cc
+          render/font_faces_test.cc
           render/object_diagram_renderer_test.cc
           render/style_test.cc
           render/surface_test.cc

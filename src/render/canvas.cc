@@ -6,6 +6,7 @@
 #include <limits>
 #include <utility>
 
+#include "font_faces.h"
 #include "iglic/core/angles.h"
 
 namespace iglic::render {
@@ -215,8 +216,7 @@ void Canvas::set_dashes(std::span<const double> dashes) {
 }
 
 void Canvas::use_font(double size, bool bold) {
-  cairo_select_font_face(cairo_, kFont, CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_face(cairo_, font_face(bold));
   cairo_set_font_size(cairo_, size);
   font_size_ = size;
   font_bold_ = bold;

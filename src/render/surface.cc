@@ -13,6 +13,7 @@
 #include <ctime>
 #include <memory>
 
+#include "font_faces.h"
 #include "canvas.h"
 
 namespace iglic::render {
@@ -255,8 +256,11 @@ RenderedImage render_page_image(const PageOptions& page, const Painter& paint) {
 }
 
 void release_process_caches() {
-  // Cairo first, since it holds fontconfig patterns; then fontconfig's own configuration.
+  // Our faces first, then Cairo's caches, which hold the last references to them and
+  // fontconfig patterns; then FreeType, and fontconfig's own configuration.
+  release_font_faces();
   cairo_debug_reset_static_data();
+  release_font_library();
   FcFini();
 }
 

@@ -26,6 +26,7 @@ set(core_links iglic_core iglic_core_guard)
 set(figure_links iglic_figure iglic_figure_guard)
 set(io_links iglic_io nlohmann_json::nlohmann_json iglic_io_guard)
 set(render_links iglic_render PkgConfig::iglic_cairo PkgConfig::iglic_png PkgConfig::iglic_fontconfig
+    PkgConfig::iglic_freetype
     iglic_render_guard)
 set(core_own iglic/core/liftability.h)
 set(figure_own iglic/figure/chart_figure.h)
