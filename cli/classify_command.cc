@@ -90,11 +90,13 @@ struct GraspBlock {
   std::vector<io::GraspInput> grasps{};  ///< The first `count` are the block's.
   std::size_t count{0};
   std::vector<Note> notes{};
+  std::size_t text_bytes{0};  ///< Of the names and messages: what makes a block large.
   std::uint64_t input_bytes_through{};
 
   void clear() {
     count = 0;  // the grasps stay, so that their names' storage is reused
     notes.clear();
+    text_bytes = 0;
   }
   void add(const io::GraspInput& input) {
     if (count == grasps.size()) {
@@ -103,12 +105,16 @@ struct GraspBlock {
       grasps[count] = input;
     }
     ++count;
+    if (input.name) text_bytes += input.name->size();
   }
 };
 
 // Grasps to a block: the number that keeps the hand-over between threads rare (a block's
-// rows are about 100 kB of CSV) and the blocks in flight small.
+// rows are about 100 kB of CSV) and the blocks in flight small. Long names (a line may
+// hold a megabyte) end a block sooner, so that memory stays bounded by a few megabytes
+// per block in flight whatever the input.
 constexpr std::size_t kGraspsPerBlock = 1024;
+constexpr std::size_t kTextBytesPerBlock = std::size_t{1} << 20;
 
 // On the main thread: fills blocks with what the reader finds, and hands each over when it
 // is full, when the reader would wait for input (so that a pipeline's rows keep coming),
@@ -122,19 +128,26 @@ class GraspBlockFiller : public io::GraspVisitor {
     GraspBlock* block = current();
     if (block == nullptr) return false;  // the writer has stopped the run
     block->add(input);
-    if (block->count == kGraspsPerBlock) hand_over();
+    hand_over_if_full(*block);
     return true;
   }
   bool on_record_error(const io::RecordError& error) override {
     GraspBlock* block = current();
     if (block == nullptr) return false;
     block->notes.push_back({block->count, error, {}});
-    if (keep_going_) return true;
+    block->text_bytes += error.message.size();
+    if (keep_going_) {
+      hand_over_if_full(*block);
+      return true;
+    }
     hand_over();  // the run stops at this record: nothing after it is read or written
     return false;
   }
   void on_warning(std::string_view message) override {
-    if (GraspBlock* block = current()) block->notes.push_back({block->count, {}, std::string(message)});
+    if (GraspBlock* block = current()) {
+      block->notes.push_back({block->count, {}, std::string(message)});
+      block->text_bytes += message.size();
+    }
   }
 
   /// Hands over the block filled so far, if any, as reaching `input_bytes_through`.
@@ -150,6 +163,12 @@ class GraspBlockFiller : public io::GraspVisitor {
   void hand_over() { hand_over(bytes_consumed_ ? bytes_consumed_() : 0); }
 
  private:
+  void hand_over_if_full(const GraspBlock& block) {
+    if (block.count + block.notes.size() >= kGraspsPerBlock ||
+        block.text_bytes >= kTextBytesPerBlock) {
+      hand_over();
+    }
+  }
   GraspBlock* current() {
     if (block_ == nullptr) {
       block_ = run_.acquire();
