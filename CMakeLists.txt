@@ -175,6 +175,7 @@ if(IGLIC_BUILD_RENDER)
     src/render/chart_inset_painter.cc
     src/render/chart_painter.cc
     src/render/chart_renderer.cc
+    src/render/crowd_raster.cc
     src/render/diagram_symbols.cc
     src/render/object_diagram_drawing.cc
     src/render/object_diagram_labels.cc

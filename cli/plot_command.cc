@@ -158,7 +158,8 @@ int run_plot(const PlotOptions& options) {
   // Objects are recognised by their keys (docs/objects.md, "Plotting objects").
   const bool objects = *input_format != io::InputFormat::csv &&
                        (options.objects || io::input_holds_objects(input.fd()));
-  figure::ChartBuilder builder;
+  figure::ChartBuilder builder(
+      render::crowd_grid_cells(page_options(image), destination->format));
   // The line counts the records read, then says the chart is being drawn (which for
   // millions of grasps takes longer than reading them) until the image is ready.
   ProgressLine progress("plot", objects ? "objects" : "rows", input, options.quiet);

@@ -203,7 +203,8 @@ void draw_plot(const std::string& path, const py::object& psi1, const py::object
   if (const auto refused = grasps.first_refused(0, grasps.size())) {
     throw py::value_error(grasps.describe_refusal(*refused));
   }
-  figure::ChartBuilder builder;
+  // The crowd's grid as fine as the CLI's for the same page, so that both draw alike.
+  figure::ChartBuilder builder(render::crowd_grid_cells(to.page, to.format));
   // A grasp without a name is "grasp N", N from 1 in C order, as the CLI numbers records.
   for (std::size_t i = 0; i < grasps.size(); ++i) {
     const std::string name = names ? (*names)[i] : std::string();

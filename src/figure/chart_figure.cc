@@ -1,6 +1,7 @@
 #include "iglic/figure/chart_figure.h"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstdlib>
@@ -189,6 +190,83 @@ std::string tick_label(double radians, bool degrees) {
   return text;
 }
 
+CrowdGrid::CrowdGrid(std::size_t cells) : cells_(cells), outcomes_(cells * cells, 0) {
+  assert(cells > 0);
+}
+
+void CrowdGrid::add(ChartPoint at, Outcome outcome) {
+  const auto cell_of = [&](double value, double low, double high) {
+    const double share = (value - low) / (high - low);
+    const double cell = std::floor(share * static_cast<double>(cells_));
+    return static_cast<std::size_t>(std::clamp(cell, 0.0, static_cast<double>(cells_ - 1)));
+  };
+  const std::size_t column = cell_of(at.psi2, kChartPsi2Min, kChartPsi2Max);
+  const std::size_t row = cell_of(at.psi1, kChartPsi1Min, kChartPsi1Max);
+  outcomes_[row * cells_ + column] |= static_cast<std::uint8_t>(1U << outcome_index(outcome));
+}
+
+ChartPoint CrowdGrid::centre(std::size_t column, std::size_t row) const {
+  const auto at = [&](std::size_t cell, double low, double high) {
+    return low + (static_cast<double>(cell) + 0.5) / static_cast<double>(cells_) * (high - low);
+  };
+  return {at(column, kChartPsi2Min, kChartPsi2Max), at(row, kChartPsi1Min, kChartPsi1Max)};
+}
+
+namespace {
+
+// A point's fingerprint: its coordinates' bits (-0 as 0, which compares equal) mixed by
+// SplitMix64's finaliser, the low bit cleared for CoincidentPoints's mark and never 0,
+// which marks an empty slot.
+std::uint64_t fingerprint(ChartPoint at) {
+  const auto bits = [](double value) { return std::bit_cast<std::uint64_t>(value + 0.0); };
+  const auto mix = [](std::uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  const std::uint64_t print = mix(mix(bits(at.psi2)) ^ bits(at.psi1)) & ~std::uint64_t{1};
+  return print == 0 ? 2 : print;
+}
+
+}  // namespace
+
+void CoincidentPoints::add(ChartPoint at) {
+  if (slots_.empty()) slots_.assign(4096, 0);
+  const std::uint64_t print = fingerprint(at);
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t slot = (print >> 1) & mask;; slot = (slot + 1) & mask) {
+    std::uint64_t& held = slots_[slot];
+    if (held == 0) {
+      if (filled_ >= kMostPoints) {
+        exact_ = false;
+        return;
+      }
+      held = print;
+      ++filled_;
+      // Kept at most three quarters full, so that a look-up ends soon.
+      if (4 * filled_ > 3 * slots_.size()) grow();
+      return;
+    }
+    if ((held & ~std::uint64_t{1}) != print) continue;
+    // The second grasp at a point counts the first too.
+    count_ += (held & 1U) != 0 ? 1 : 2;
+    held |= 1U;
+    return;
+  }
+}
+
+void CoincidentPoints::grow() {
+  std::vector<std::uint64_t> old(2 * slots_.size(), 0);
+  old.swap(slots_);
+  const std::size_t mask = slots_.size() - 1;
+  for (const std::uint64_t held : old) {
+    if (held == 0) continue;
+    std::size_t slot = (held >> 1) & mask;
+    while (slots_[slot] != 0) slot = (slot + 1) & mask;
+    slots_[slot] = held;
+  }
+}
+
 namespace {
 
 // A grasp's name as the chart shows it: printable, without white space at either end, and
@@ -231,8 +309,18 @@ void ChartBuilder::add_grasp(const std::string& name, const GraspConfiguration& 
   // Inside the chart, psi1 is in (pi/2, 3pi/2) and psi2 in (-pi/2, pi/2) as classify
   // reduced them (10)-(11).
   ChartMarker marker{{result.psi2, result.psi1}, result.outcome, {}};
-  if (chart_.markers.size() < kMaxLabelledMarkers) marker.name = shown_name;
-  chart_.markers.push_back(std::move(marker));
+  ++chart_.inside_count;
+  if (chart_.crowd) {
+    add_to_crowd(marker);
+  } else {
+    if (chart_.markers.size() < kMaxLabelledMarkers) marker.name = shown_name;
+    chart_.markers.push_back(std::move(marker));
+    if (chart_.markers.size() > kMaxSmallMarkers) {
+      chart_.crowd.emplace(crowd_grid_cells_);
+      for (const ChartMarker& kept : chart_.markers) add_to_crowd(kept);
+      std::vector<ChartMarker>().swap(chart_.markers);  // its memory too
+    }
+  }
 
   // Past kMaxGraspCurves + 1 distinct ratios no curve is drawn: stop looking.
   if (ratios_seen_.size() > kMaxGraspCurves) return;
@@ -247,6 +335,11 @@ void ChartBuilder::add_grasp(const std::string& name, const GraspConfiguration& 
     if (outcome != result.outcome) outcome.reset();
     ratio_names_[index].clear();  // shared by several grasps: the curve is the ratio's
   }
+}
+
+void ChartBuilder::add_to_crowd(const ChartMarker& marker) {
+  chart_.crowd->add(marker.at, marker.outcome);
+  coincident_.add(marker.at);
 }
 
 Chart ChartBuilder::finish(const ChartOptions& options) && {
@@ -273,7 +366,9 @@ Chart ChartBuilder::finish(const ChartOptions& options) && {
                          ", \u03c8\u2082 = " + angle_text(slide.psi2, options.degrees)});
   }
 
-  const std::size_t inside = chart_.markers.size();
+  const std::size_t inside = chart_.inside_count;
+  chart_.coincident_count = coincident_.count();
+  chart_.coincident_exact = coincident_.exact();
   chart_.density = inside <= kMaxLabelledMarkers ? MarkerDensity::few
                    : inside <= kMaxSmallMarkers   ? MarkerDensity::many
                                                  : MarkerDensity::crowd;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "canvas.h"
+#include "crowd_raster.h"
 #include "iglic/core/angles.h"
 #include "iglic/core/chart_geometry.h"
 #include "style.h"
@@ -500,7 +501,8 @@ class ChartPainter {
     place_marker_labels(plan.placement, plan.drawn, plan.boxes, plan.curves, plan.leaders);
     place_count_labels(plan.placement, plan.groups, plan.curves);
     place_curve_labels(plan.placement, plan.curves);
-    if (chart_.density == figure::MarkerDensity::crowd) count_shared_dots();
+    // A crowd's dots are not spread out: the legend says how many grasps share a point.
+    if (chart_.density == figure::MarkerDensity::crowd) shared_dots_ = chart_.coincident_count;
     return plan;
   }
 
@@ -644,41 +646,9 @@ class ChartPainter {
     }
   }
 
-  // A crowd: dots straight from the chart, one path per outcome, with nothing in between.
-  void draw_dots() {
-    const double s = marker_size();
-    for (const Outcome outcome : kLegendOrder) {
-      cairo_new_path(cairo_);
-      bool any = false;
-      for (const figure::ChartMarker& marker : chart_.markers) {
-        if (marker.outcome != outcome) continue;
-        canvas_.trace_marker(outcome_shape(outcome), x(marker.at.psi2), y(marker.at.psi1), s);
-        any = true;
-      }
-      if (any) canvas_.paint_marker_path(outcome_shape(outcome), outcome_colour(outcome), s, 0.0);
-    }
-  }
-
-  // A crowd's dots are not spread out: count the grasps at exactly the same point as
-  // another, which their one dot hides, for the legend to say so.
-  void count_shared_dots() {
-    std::vector<ChartPoint> points;
-    points.reserve(chart_.markers.size());
-    for (const figure::ChartMarker& marker : chart_.markers) points.push_back(marker.at);
-    const auto before = [](const ChartPoint& a, const ChartPoint& b) {
-      return a.psi2 < b.psi2 || (a.psi2 == b.psi2 && a.psi1 < b.psi1);
-    };
-    const auto same = [](const ChartPoint& a, const ChartPoint& b) {
-      return a.psi2 == b.psi2 && a.psi1 == b.psi1;
-    };
-    std::sort(points.begin(), points.end(), before);
-    for (std::size_t i = 0; i < points.size();) {
-      std::size_t j = i + 1;
-      while (j < points.size() && same(points[i], points[j])) ++j;
-      if (j - i > 1) shared_dots_ += j - i;
-      i = j;
-    }
-  }
+  // A crowd: its dots rasterised, whose cost grows with the cells of the chart that hold
+  // grasps, not with the grasps.
+  void draw_dots() { paint_crowd(cairo_, *chart_.crowd, layout_, marker_size()); }
 
   // Over a crowd of dots, which would hide the curves beneath them, each curve again as a
   // thin line without a halo: narrower than a dot, so that a dot on a curve still shows on
@@ -1195,8 +1165,8 @@ class ChartPainter {
       // After the outcomes: it says what the dots hide.
       const bool after = !sections.empty() && sections.front().heading == "Outcome";
       LegendSection dots{"Dots",
-                         {note(std::to_string(shared_dots_) +
-                               " grasps lie at the same point as another, one dot for each "
+                         {note((chart_.coincident_exact ? "" : "at least ") +
+                               std::to_string(shared_dots_) + " grasps lie at the same point as another, one dot for each "
                                "point")}};
       sections.insert(sections.begin() + (after ? 1 : 0), std::move(dots));
     }
@@ -1385,7 +1355,7 @@ class ChartPainter {
   // Names of grasps in a group too large to spread out, where one marker of each outcome
   // stands for them all.
   std::size_t names_in_groups_{};
-  // Grasps of a crowd at the same point as another (count_shared_dots).
+  // Grasps of a crowd at the same point as another (figure::Chart::coincident_count).
   std::size_t shared_dots_{};
 };
 

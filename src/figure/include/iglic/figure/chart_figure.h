@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -78,6 +79,59 @@ struct ChartMarker {
   std::string name{};  ///< Only filled in when the chart labels its markers.
 };
 
+/// The cells across and up the chart's square in which a crowd's grasps are kept when
+/// nothing else is asked: finer than the pixels of a default page's plot, so that a dot
+/// drawn at its cell's centre is within a fraction of a pixel of its grasp.
+inline constexpr std::size_t kDefaultCrowdGridCells = 1200;
+
+/// The grasps of a crowd (MarkerDensity::crowd) as the chart keeps them: not one by one,
+/// which for millions of grasps would take more memory than the picture, but as which
+/// outcomes have a grasp in each cell of a grid over the chart's square. Its memory is the
+/// same for a thousand grasps as for a billion. Column 0 is at kChartPsi2Min, row 0 at
+/// kChartPsi1Min.
+class CrowdGrid {
+ public:
+  /// Precondition: cells > 0.
+  explicit CrowdGrid(std::size_t cells);
+  /// Records a grasp of `outcome` at `at`; a point on or past the chart's edge goes in the
+  /// cell at that edge.
+  void add(ChartPoint at, Outcome outcome);
+  std::size_t cells() const { return cells_; }
+  /// Bit outcome_index(o) is set when a grasp of outcome o lies in the cell.
+  std::uint8_t outcomes_in(std::size_t column, std::size_t row) const {
+    return outcomes_[row * cells_ + column];
+  }
+  /// The point at the centre of a cell, where its dots are drawn.
+  ChartPoint centre(std::size_t column, std::size_t row) const;
+
+ private:
+  std::size_t cells_;
+  std::vector<std::uint8_t> outcomes_;
+};
+
+/// Counts the grasps that lie at exactly the same point as another, as a crowd's note says,
+/// without keeping the points: a set of 64-bit fingerprints of the points seen, which grows
+/// with the distinct points up to kMostPoints and then stops taking new ones, so that the
+/// count is exact (but for two points sharing a fingerprint, about one chance in 10^7 for a
+/// million points) up to that many distinct points and a lower bound beyond.
+class CoincidentPoints {
+ public:
+  /// The distinct points that are told apart; later new points are not remembered.
+  static constexpr std::size_t kMostPoints = std::size_t{3} << 18;
+  void add(ChartPoint at);
+  /// Grasps at the same point as at least one other, each of them counted.
+  std::size_t count() const { return count_; }
+  /// False once some point went unremembered: count() may then be short.
+  bool exact() const { return exact_; }
+
+ private:
+  void grow();
+  std::vector<std::uint64_t> slots_;  ///< Fingerprint with its low bit set once seen twice.
+  std::size_t filled_{};
+  std::size_t count_{};
+  bool exact_{true};
+};
+
 /// A grasp's own curve C, drawn dashed in the colour of its grasps' outcome.
 struct GraspCurve {
   ChartCurve curve{};
@@ -112,8 +166,15 @@ struct Chart {
   /// True when the inside grasps have more than kMaxGraspCurves distinct ratios, too many
   /// to draw each grasp's curve C.
   bool grasp_curves_omitted{};
-  std::vector<ChartMarker> markers{};  ///< In input order.
+  /// In input order; empty for a crowd, whose grasps are in `crowd` instead.
+  std::vector<ChartMarker> markers{};
   MarkerDensity density{MarkerDensity::few};
+  /// For a crowd: which outcomes lie where, and the grasps at exactly the same point as
+  /// another (one dot shows them all), a lower bound where coincident_exact is false.
+  std::optional<CrowdGrid> crowd{};
+  std::size_t coincident_count{};
+  bool coincident_exact{true};
+  std::size_t inside_count{};  ///< Grasps inside the chart.
   bool labelled_markers{};
   std::vector<SlideEntry> slides{};  ///< The first kMaxListedSlides, in input order.
   std::size_t slide_count{};
@@ -139,6 +200,11 @@ struct ChartOptions {
 /// only once it has been read.
 class ChartBuilder {
  public:
+  /// A crowd's grasps go in a grid of `crowd_grid_cells` across and up (CrowdGrid): a
+  /// drawing layer asks for as many as its plot has pixels, or more.
+  explicit ChartBuilder(std::size_t crowd_grid_cells = kDefaultCrowdGridCells)
+      : crowd_grid_cells_(crowd_grid_cells) {}
+
   /// Classifies `grasp` and adds it. Precondition: grasp_configuration_error(grasp) is
   /// empty. A name that is empty or only white space reads as "grasp N" (N counting from 1
   /// in input order); a longer one than kLongestShownName characters is cut to it.
@@ -157,7 +223,12 @@ class ChartBuilder {
     double psi1{};
     double psi2{};
   };
+  // Past kMaxSmallMarkers inside grasps the markers so far go into the crowd's grid, and
+  // every later one straight there.
+  void add_to_crowd(const ChartMarker& marker);
+  std::size_t crowd_grid_cells_;
   Chart chart_;
+  CoincidentPoints coincident_;
   std::vector<Slide> slides_;
   std::vector<double> ratios_seen_;
   std::vector<std::optional<Outcome>> ratio_outcomes_;

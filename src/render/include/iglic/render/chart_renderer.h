@@ -8,6 +8,8 @@
 // Cairo's simple font API with "DejaVu Sans" and fixed font options (no hinting), so glyph
 // outlines, not font names, go into SVG and PDF, and the files look the same everywhere.
 
+#include <cstddef>
+
 #include "iglic/figure/chart_figure.h"
 #include "iglic/render/surface.h"
 
@@ -17,6 +19,12 @@ namespace iglic::render {
 /// legend beside a plot of about 150 px): units of PageOptions.
 inline constexpr double kSmallestChartWidth = 300;
 inline constexpr double kSmallestChartHeight = 200;
+
+/// The cells across a crowd's grid (figure::ChartBuilder) for a chart drawn on `page` in
+/// `format`: two to each pixel across the page's shorter side, which the plot is never
+/// wider than, so that every dot lies within a quarter of a pixel of its grasp; no more
+/// than 4096 (16 MB), where on a huge page the dots are as large as such a cell.
+std::size_t crowd_grid_cells(const PageOptions& page, ImageFormat format);
 
 /// Draws `chart` on a fresh surface and encodes it. The layout's window is the chart's
 /// square (kChartPsi2Min..kChartPsi2Max across, kChartPsi1Min..kChartPsi1Max up).

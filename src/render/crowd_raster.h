@@ -1,0 +1,35 @@
+#pragma once
+// A crowd's dots (figure::CrowdGrid) as pixels. Traced as paths, a million dots cost a
+// million subpaths and, in SVG and PDF, a million shapes in the file; rasterised once into
+// a coverage mask per outcome, they cost a few byte operations each, and SVG and PDF hold
+// one image of the plot however many grasps it shows.
+
+#include <cairo.h>
+
+#include "iglic/figure/chart_figure.h"
+#include "iglic/render/surface.h"
+
+namespace iglic::render {
+
+/// Raster pixels per point of an SVG or PDF page in which a crowd's dots are embedded as
+/// an image: twice a 72-dpi page's, so that the dots keep their shape when the page is
+/// zoomed in or printed, while the image stays a small part of the file.
+inline constexpr double kCrowdRasterPixelsPerPoint = 2;
+/// The longest side of a crowd's image in SVG or PDF: on a large page its pixels get
+/// coarser rather than the file huge.
+inline constexpr double kLargestCrowdRaster = 4096;
+
+/// Paints a crowd's dots within `cairo`'s current clip: where a cell of `grid` holds a grasp
+/// of an outcome, that outcome's dot (outcome_shape, `dot_size` in page units, filled, no
+/// outline) at the cell's centre, placed by `layout`'s frame and window; the outcomes in
+/// kLegendOrder, each over the ones before, as one path per outcome would be filled. Dots
+/// are rasterised by Cairo once per shape at each eighth of a pixel and stamped: where
+/// dots of one outcome overlap within a pixel, it takes the union of their coverages as
+/// if they lay independently across it (a + b - ab), not the exact union of the shapes. On
+/// an image surface the dots go straight onto its pixels; on SVG and PDF into one image at
+/// kCrowdRasterPixelsPerPoint, painted with cairo_set_source_surface and cairo_paint.
+/// Precondition: the current transformation only scales and translates.
+void paint_crowd(cairo_t* cairo, const figure::CrowdGrid& grid, const PageLayout& layout,
+                 double dot_size);
+
+}  // namespace iglic::render
