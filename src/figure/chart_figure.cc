@@ -195,14 +195,17 @@ CrowdGrid::CrowdGrid(std::size_t cells) : cells_(cells), outcomes_(cells * cells
 }
 
 void CrowdGrid::add(ChartPoint at, Outcome outcome) {
+  // Truncation is floor for what is not negative, and far cheaper for millions of grasps.
   const auto cell_of = [&](double value, double low, double high) {
-    const double share = (value - low) / (high - low);
-    const double cell = std::floor(share * static_cast<double>(cells_));
-    return static_cast<std::size_t>(std::clamp(cell, 0.0, static_cast<double>(cells_ - 1)));
+    const double cell = (value - low) / (high - low) * static_cast<double>(cells_);
+    if (!(cell > 0.0)) return std::size_t{0};
+    return std::min(static_cast<std::size_t>(std::min(cell, 1e18)), cells_ - 1);
   };
   const std::size_t column = cell_of(at.psi2, kChartPsi2Min, kChartPsi2Max);
   const std::size_t row = cell_of(at.psi1, kChartPsi1Min, kChartPsi1Max);
-  outcomes_[row * cells_ + column] |= static_cast<std::uint8_t>(1U << outcome_index(outcome));
+  const auto bit = static_cast<std::uint8_t>(1U << outcome_index(outcome));
+  outcomes_[row * cells_ + column] |= bit;
+  present_ |= bit;
 }
 
 ChartPoint CrowdGrid::centre(std::size_t column, std::size_t row) const {
@@ -299,10 +302,14 @@ void ChartBuilder::add_grasp(const std::string& name, const GraspConfiguration& 
   ++chart_.grasp_count;
   const LiftabilityResult result = classify(grasp);
   ++chart_.outcome_counts[outcome_index(result.outcome)];
-  std::string shown_name = shown_grasp_name(name);
-  if (shown_name.empty()) shown_name = "grasp " + std::to_string(chart_.grasp_count);
+  // Made only where the chart may show it: for a crowd, making it for every grasp would
+  // take longer than classifying it.
+  const auto shown_name = [&] {
+    std::string shown = shown_grasp_name(name);
+    return shown.empty() ? "grasp " + std::to_string(chart_.grasp_count) : shown;
+  };
   if (result.outcome == Outcome::slide) {
-    if (slides_.size() < kMaxListedSlides) slides_.push_back({shown_name, result.psi1, result.psi2});
+    if (slides_.size() < kMaxListedSlides) slides_.push_back({shown_name(), result.psi1, result.psi2});
     ++chart_.slide_count;
     return;
   }
@@ -313,7 +320,7 @@ void ChartBuilder::add_grasp(const std::string& name, const GraspConfiguration& 
   if (chart_.crowd) {
     add_to_crowd(marker);
   } else {
-    if (chart_.markers.size() < kMaxLabelledMarkers) marker.name = shown_name;
+    if (chart_.markers.size() < kMaxLabelledMarkers) marker.name = shown_name();
     chart_.markers.push_back(std::move(marker));
     if (chart_.markers.size() > kMaxSmallMarkers) {
       chart_.crowd.emplace(crowd_grid_cells_);
@@ -328,7 +335,7 @@ void ChartBuilder::add_grasp(const std::string& name, const GraspConfiguration& 
   if (seen == ratios_seen_.end()) {
     ratios_seen_.push_back(grasp.ratio);
     ratio_outcomes_.push_back(result.outcome);
-    ratio_names_.push_back(shown_name);
+    ratio_names_.push_back(shown_name());
   } else {
     const auto index = static_cast<std::size_t>(seen - ratios_seen_.begin());
     auto& outcome = ratio_outcomes_[index];

@@ -1,6 +1,7 @@
 #include "crowd_raster.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -58,6 +59,23 @@ class DotStamps {
     cairo_surface_flush(atlas_.get());
     data_ = cairo_image_surface_get_data(atlas_.get());
     stride_ = cairo_image_surface_get_stride(atlas_.get());
+    // Each tile's covered pixels, so that a stamp touches no pixel it leaves as it is.
+    for (int qy = 0; qy < kSubpixelSteps; ++qy) {
+      for (int qx = 0; qx < kSubpixelSteps; ++qx) {
+        Extent& extent = extents_[static_cast<std::size_t>(qy * kSubpixelSteps + qx)];
+        extent = {tile_, tile_, 0, 0};
+        const unsigned char* tile = data_ + qy * tile_ * stride_ + qx * tile_;
+        for (int row = 0; row < tile_; ++row) {
+          for (int column = 0; column < tile_; ++column) {
+            if (tile[row * stride_ + column] == 0) continue;
+            extent.first_column = std::min(extent.first_column, column);
+            extent.first_row = std::min(extent.first_row, row);
+            extent.end_column = std::max(extent.end_column, column + 1);
+            extent.end_row = std::max(extent.end_row, row + 1);
+          }
+        }
+      }
+    }
   }
 
   // Stamps the dot centred at (x, y), pixel (0, 0) spanning [0, 1) each way, into `mask`.
@@ -76,10 +94,11 @@ class DotStamps {
     }
     left -= reach_;
     top -= reach_;
-    const int first_column = std::max(0, -left);
-    const int last_column = std::min(tile_, mask.width - left);
-    const int first_row = std::max(0, -top);
-    const int last_row = std::min(tile_, mask.height - top);
+    const Extent& extent = extents_[static_cast<std::size_t>(qy * kSubpixelSteps + qx)];
+    const int first_column = std::max(extent.first_column, -left);
+    const int last_column = std::min(extent.end_column, mask.width - left);
+    const int first_row = std::max(extent.first_row, -top);
+    const int last_row = std::min(extent.end_row, mask.height - top);
     const unsigned char* tile = data_ + qy * tile_ * stride_ + qx * tile_;
     for (int row = first_row; row < last_row; ++row) {
       const unsigned char* from = tile + row * stride_;
@@ -96,7 +115,14 @@ class DotStamps {
   }
 
  private:
+  struct Extent {
+    int first_column{};
+    int first_row{};
+    int end_column{};
+    int end_row{};
+  };
   Surface atlas_;
+  std::array<Extent, kSubpixelSteps * kSubpixelSteps> extents_{};
   const unsigned char* data_{};
   int stride_{};
   int reach_{};
@@ -147,18 +173,17 @@ void paint_crowd(cairo_t* cairo, const figure::CrowdGrid& grid, const PageLayout
   const double dot_pixels = dot_size * to_device.xx * per_unit;
   for (const Outcome outcome : kLegendOrder) {
     const auto bit = static_cast<std::uint8_t>(1U << outcome_index(outcome));
+    if ((grid.outcomes() & bit) == 0) continue;
     cairo_surface_flush(mask_surface.get());
     std::memset(mask.data, 0, static_cast<std::size_t>(mask.stride) * static_cast<std::size_t>(height));
     const DotStamps stamps(outcome_shape(outcome), dot_pixels);
-    bool any = false;
     for (std::size_t row = 0; row < cells; ++row) {
       for (std::size_t column = 0; column < cells; ++column) {
-        if ((grid.outcomes_in(column, row) & bit) == 0) continue;
-        stamps.stamp(mask, column_x[column], row_y[row]);
-        any = true;
+        if ((grid.outcomes_in(column, row) & bit) != 0) {
+          stamps.stamp(mask, column_x[column], row_y[row]);
+        }
       }
     }
-    if (!any) continue;
     cairo_surface_mark_dirty(mask_surface.get());
     const Rgb colour = outcome_colour(outcome);
     if (on_pixels) {

@@ -12,9 +12,10 @@
 namespace iglic::render {
 
 /// Raster pixels per point of an SVG or PDF page in which a crowd's dots are embedded as
-/// an image: twice a 72-dpi page's, so that the dots keep their shape when the page is
-/// zoomed in or printed, while the image stays a small part of the file.
-inline constexpr double kCrowdRasterPixelsPerPoint = 2;
+/// an image: as many as the same page's PNG has. Finer would keep the dots' shape when
+/// zoomed in, but a crowd's dots are a random texture that compresses badly: twice as fine
+/// makes the image four times the bytes and its encoding four times the time.
+inline constexpr double kCrowdRasterPixelsPerPoint = 1;
 /// The longest side of a crowd's image in SVG or PDF: on a large page its pixels get
 /// coarser rather than the file huge.
 inline constexpr double kLargestCrowdRaster = 4096;

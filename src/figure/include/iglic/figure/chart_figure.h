@@ -101,12 +101,15 @@ class CrowdGrid {
   std::uint8_t outcomes_in(std::size_t column, std::size_t row) const {
     return outcomes_[row * cells_ + column];
   }
+  /// Bit outcome_index(o) is set when any cell holds a grasp of outcome o.
+  std::uint8_t outcomes() const { return present_; }
   /// The point at the centre of a cell, where its dots are drawn.
   ChartPoint centre(std::size_t column, std::size_t row) const;
 
  private:
   std::size_t cells_;
   std::vector<std::uint8_t> outcomes_;
+  std::uint8_t present_{};
 };
 
 /// Counts the grasps that lie at exactly the same point as another, as a crowd's note says,
