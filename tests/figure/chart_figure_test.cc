@@ -5,10 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "iglic/core/angles.h"
+#include "iglic/core/liftability.h"
 
 namespace iglic::figure {
 namespace {
@@ -119,6 +123,118 @@ TEST(ChartBuilder, CrowdedChartsDropNamesAndCurves) {
   for (const ChartMarker& marker : many_chart.markers) EXPECT_EQ(marker.name, "");
   EXPECT_TRUE(many_chart.grasp_curves.empty());
   EXPECT_TRUE(many_chart.grasp_curves_omitted);
+}
+
+// A grasp at (psi1, psi2) inside the chart, its outcome whatever the mechanics says: each
+// call a distinct point on a lattice of 200 by 200 over most of the chart.
+GraspConfiguration lattice_grasp(std::size_t i, double ratio = 0.5) {
+  const double psi2 = -1.4 + 2.8 * static_cast<double>(i % 200) / 199.0;
+  const double psi1 = kPi - 1.4 + 2.8 * static_cast<double>((i / 200) % 200) / 199.0;
+  return {psi1, psi2, ratio, -0.5};
+}
+
+// Up to kMaxSmallMarkers grasps inside the chart are markers, each kept; one more and the
+// chart is a crowd, which keeps none of them one by one, but a grid of the outcomes where
+// they lie, whose size is the one asked for, however many grasps there are.
+TEST(ChartBuilder, ACrowdKeepsAGridNotMarkers) {
+  ChartBuilder many;
+  for (std::size_t i = 0; i < kMaxSmallMarkers; ++i) many.add_grasp("", lattice_grasp(i));
+  const Chart many_chart = std::move(many).finish({});
+  EXPECT_EQ(many_chart.density, MarkerDensity::many);
+  EXPECT_EQ(many_chart.markers.size(), kMaxSmallMarkers);
+  EXPECT_FALSE(many_chart.crowd);
+
+  for (const std::size_t count : {kMaxSmallMarkers + 1, std::size_t{40000}}) {
+    ChartBuilder builder(300);
+    for (std::size_t i = 0; i < count; ++i) builder.add_grasp("", lattice_grasp(i));
+    const Chart chart = std::move(builder).finish({});
+    EXPECT_EQ(chart.density, MarkerDensity::crowd) << count;
+    EXPECT_EQ(chart.inside_count, count);
+    EXPECT_EQ(chart.grasp_count, count);
+    EXPECT_TRUE(chart.markers.empty());
+    EXPECT_EQ(chart.markers.capacity(), 0U) << "the markers' memory is given back";
+    ASSERT_TRUE(chart.crowd);
+    EXPECT_EQ(chart.crowd->cells(), 300U) << count;
+  }
+}
+
+// Every grasp of a crowd, those kept as markers before the chart became one too, is in
+// the grid's cell that holds its point, with its outcome; a cell's centre lies within half
+// a cell of each grasp in it; cells without grasps hold no outcome.
+TEST(ChartBuilder, ACrowdsGridHoldsEachOutcomeWhereItsGraspsLie) {
+  constexpr std::size_t kCells = 400;
+  ChartBuilder builder(kCells);
+  std::vector<std::pair<GraspConfiguration, Outcome>> grasps;
+  for (std::size_t i = 0; i < 3 * kMaxSmallMarkers; ++i) {
+    const GraspConfiguration grasp = lattice_grasp(7 * i, i % 2 == 0 ? -2.0 : 2.0);
+    builder.add_grasp("", grasp);
+    grasps.emplace_back(grasp, classify(grasp).outcome);
+  }
+  const Chart chart = std::move(builder).finish({});
+  ASSERT_TRUE(chart.crowd);
+  const CrowdGrid& grid = *chart.crowd;
+  // As the grid divides the chart's square.
+  const auto cell_of = [&](double value, double low, double high) {
+    return static_cast<std::size_t>((value - low) / (high - low) * static_cast<double>(kCells));
+  };
+  const double cell_width = kPi / static_cast<double>(kCells);
+  std::vector<bool> used(kCells * kCells, false);
+  std::uint8_t all = 0;
+  for (const auto& [grasp, outcome] : grasps) {
+    const LiftabilityResult result = classify(grasp);
+    ASSERT_NE(outcome, Outcome::slide);
+    const std::size_t column = cell_of(result.psi2, kChartPsi2Min, kChartPsi2Max);
+    const std::size_t row = cell_of(result.psi1, kChartPsi1Min, kChartPsi1Max);
+    used[row * kCells + column] = true;
+    const auto bit = static_cast<std::uint8_t>(1U << outcome_index(outcome));
+    all |= bit;
+    EXPECT_NE(grid.outcomes_in(column, row) & bit, 0) << column << ", " << row;
+    const ChartPoint centre = grid.centre(column, row);
+    EXPECT_LE(std::abs(centre.psi2 - result.psi2), 0.5 * cell_width + 1e-12);
+    EXPECT_LE(std::abs(centre.psi1 - result.psi1), 0.5 * cell_width + 1e-12);
+  }
+  EXPECT_EQ(grid.outcomes(), all);
+  EXPECT_GT(std::popcount(all), 1) << "the lattice spans several outcomes";
+  for (std::size_t row = 0; row < kCells; ++row) {
+    for (std::size_t column = 0; column < kCells; ++column) {
+      if (!used[row * kCells + column]) {
+        EXPECT_EQ(grid.outcomes_in(column, row), 0);
+      }
+    }
+  }
+}
+
+// A crowd counts the grasps at exactly the same point as another, all of them, for the
+// legend's note: -0 is the same point as 0, and a point a rounding apart is another.
+TEST(CoincidentPoints, CountsEveryGraspThatSharesAPoint) {
+  CoincidentPoints points;
+  for (std::size_t i = 0; i < 5000; ++i) points.add({0.001 * static_cast<double>(i), kPi});
+  EXPECT_EQ(points.count(), 0U);
+  points.add({0.0, kPi});
+  points.add({-0.0, kPi});
+  EXPECT_EQ(points.count(), 3U) << "three grasps at one point";
+  points.add({0.5, kPi});
+  EXPECT_EQ(points.count(), 5U) << "and two at another";
+  points.add({-0.25, kPi});
+  points.add({std::nextafter(-0.25, 0.0), kPi});
+  EXPECT_EQ(points.count(), 5U);
+  EXPECT_TRUE(points.exact());
+}
+
+// Past kMostPoints distinct points a new point is not remembered, so a later grasp at it
+// is not counted: the count says it may be short.
+TEST(CoincidentPoints, PastItsLimitTheCountIsALowerBound) {
+  CoincidentPoints points;
+  for (std::size_t i = 0; i < CoincidentPoints::kMostPoints; ++i) {
+    points.add({1e-6 * static_cast<double>(i), kPi});
+  }
+  points.add({0.0, kPi});
+  EXPECT_EQ(points.count(), 2U);
+  EXPECT_TRUE(points.exact());
+  points.add({-1.0, kPi});
+  points.add({-1.0, kPi});
+  EXPECT_EQ(points.count(), 2U);
+  EXPECT_FALSE(points.exact());
 }
 
 // As in the paper's Fig. 7 (C1 for P1), a grasp's own curve is labelled with its grasp's

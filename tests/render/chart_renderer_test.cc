@@ -7,15 +7,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <regex>
 #include <string>
+#include <utility>
 
 #include "canvas.h"
 #include "iglic/core/angles.h"
 #include "iglic/core/chart_geometry.h"
+#include "iglic/core/liftability.h"
 #include "render/chart_fixtures.h"
 #include "render/image_probes.h"
 #include "style.h"
@@ -524,6 +527,141 @@ TEST(ChartMarkers, CrowdSaysHowManyGraspsShareADot) {
   EXPECT_NE(text.find("20 grasps lie at the same point"), std::string::npos) << text;
 }
 
+// A pixel as `colour` laid over white: how much of it (0 white to 1 the colour, the share
+// of the pixel a dot covers), and how far, in 0..255 a channel, the pixel lies off that.
+std::pair<double, double> over_white(std::uint32_t rgb, const Rgb& colour) {
+  const std::array<double, 3> pixel_channels{static_cast<double>((rgb >> 16) & 0xffU),
+                                             static_cast<double>((rgb >> 8) & 0xffU),
+                                             static_cast<double>(rgb & 0xffU)};
+  const std::array<double, 3> towards{255 * (colour.red - 1), 255 * (colour.green - 1),
+                                      255 * (colour.blue - 1)};
+  double along = 0;
+  double length = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    along += (pixel_channels[i] - 255) * towards[i];
+    length += towards[i] * towards[i];
+  }
+  const double cover = std::clamp(along / length, 0.0, 1.0);
+  double miss = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double off = pixel_channels[i] - (255 + cover * towards[i]);
+    miss += off * off;
+  }
+  return {cover, std::sqrt(miss)};
+}
+
+// `count` grasps inside the chart, spread over it by a fixed pseudo-random sequence, with
+// more than kMaxGraspCurves ratios so that no grasp's own curve is drawn.
+figure::Chart scattered_chart(std::size_t count, const std::vector<double>& ratios) {
+  figure::ChartBuilder builder;
+  std::uint64_t state = 12345;
+  const auto next = [&state] {  // Knuth's MMIX LCG, its top 53 bits as a share of 1
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  for (std::size_t i = 0; i < count; ++i) {
+    const double psi1 = kPi - 1.5 + 3.0 * next();
+    const double psi2 = -1.5 + 3.0 * next();
+    builder.add_grasp("", {psi1, psi2, -2.5 + 5.0 * next(), -0.001 - 0.998 * next()});
+  }
+  figure::ChartOptions options;
+  options.ratios = ratios;
+  return std::move(builder).finish(options);
+}
+
+// A crowd's dots lie where its grasps are, in their outcome's colour, and nothing is drawn
+// between them: each grasp of a lattice far apart shows its dot at its point, and the
+// middle between four grasps is no outcome's colour.
+TEST(ChartMarkers, CrowdDotsShowEachGraspInItsOutcomesColour) {
+  figure::ChartBuilder builder;
+  std::vector<GraspConfiguration> grasps;
+  constexpr int kSide = 50;  // about 10 px apart on the default page
+  for (int i = 0; i < kSide * kSide; ++i) {
+    const double psi2 = -1.45 + 2.9 * (i % kSide) / (kSide - 1.0);
+    const double psi1 = kPi - 1.45 + 2.9 * (i / kSide) / (kSide - 1.0);
+    grasps.push_back({psi1, psi2, -2.0 + 0.01 * (i % 400), -0.5});
+    builder.add_grasp("", grasps.back());
+  }
+  figure::ChartOptions options;
+  options.ratios = {};  // no curve over the dots
+  const figure::Chart chart = std::move(builder).finish(options);
+  ASSERT_EQ(chart.density, figure::MarkerDensity::crowd);
+  ASSERT_TRUE(chart.grasp_curves.empty());
+  const RenderedImage image = render_image(chart, {});
+  PerOutcome<int> seen{};
+  for (const GraspConfiguration& grasp : grasps) {
+    const LiftabilityResult result = classify(grasp);
+    const double x = image.layout.x_of(result.psi2);
+    const double y = image.layout.y_of(result.psi1);
+    // A dot this small covers no pixel wholly: its most covered pixel near its point is
+    // its colour over white, more than half of it, and nearer that than any other's.
+    double best_cover = 0;
+    Outcome nearest = Outcome::slide;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const std::uint32_t rgb = pixel(image, static_cast<int>(x) + dx, static_cast<int>(y) + dy);
+        // The outcome whose colour over white the pixel is nearest.
+        double nearest_miss = 1e9;
+        double its_cover = 0;
+        Outcome its_outcome = Outcome::slide;
+        for (const Outcome outcome : kAllOutcomes) {
+          const auto [cover, miss] = over_white(rgb, outcome_colour(outcome));
+          if (miss < nearest_miss) {
+            nearest_miss = miss;
+            its_cover = cover;
+            its_outcome = outcome;
+          }
+        }
+        if (its_cover > best_cover) {
+          best_cover = its_cover;
+          nearest = its_outcome;
+        }
+      }
+    }
+    EXPECT_GT(best_cover, 0.5) << outcome_name(result.outcome) << " at " << x << ", " << y;
+    EXPECT_EQ(nearest, result.outcome) << x << ", " << y;
+    ++seen[outcome_index(result.outcome)];
+  }
+  EXPECT_GT(std::count_if(seen.begin(), seen.end(), [](int n) { return n > 0; }), 2);
+  const double half_step = 0.5 * 2.9 / (kSide - 1.0);
+  for (int i = 0; i < (kSide - 1) * (kSide - 1); ++i) {
+    const double psi2 = -1.45 + half_step * (2 * (i % (kSide - 1)) + 1);
+    const double psi1 = kPi - 1.45 + half_step * (2 * (i / (kSide - 1)) + 1);
+    const std::uint32_t rgb = pixel(image, static_cast<int>(image.layout.x_of(psi2)),
+                                    static_cast<int>(image.layout.y_of(psi1)));
+    EXPECT_TRUE(near_colour(rgb, kWhite) || near_colour(rgb, kGrid)) << psi2 << ", " << psi1;
+  }
+}
+
+// In SVG and PDF a crowd's dots are one embedded image, so that the file stays small
+// however many grasps it shows (a hundred thousand dots traced as paths took 7 MB of SVG),
+// while up to kMaxSmallMarkers grasps are markers traced as paths, with no image.
+TEST(ChartMarkers, AVectorCrowdIsOneEmbeddedImage) {
+  const auto count = [](const std::string& text, const std::string& what) {
+    std::size_t found = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) {
+      ++found;
+    }
+    return found;
+  };
+  const figure::Chart crowd = scattered_chart(100000, {-1, 0, 1});
+  ASSERT_EQ(crowd.density, figure::MarkerDensity::crowd);
+  const RenderResult svg = render_chart(crowd, {}, ImageFormat::svg);
+  ASSERT_EQ(svg.error, "");
+  EXPECT_EQ(count(svg.bytes, "<image"), 1U);
+  EXPECT_EQ(count(svg.bytes, "data:image/png;base64,"), 1U);
+  EXPECT_LT(svg.bytes.size(), 2'500'000U);
+  const RenderResult pdf = render_chart(crowd, {}, ImageFormat::pdf);
+  ASSERT_EQ(pdf.error, "");
+  EXPECT_GE(count(pdf.bytes, "/Subtype /Image"), 1U);
+  EXPECT_LT(pdf.bytes.size(), 1'500'000U);
+
+  const figure::Chart many = scattered_chart(figure::kMaxSmallMarkers, {-1, 0, 1});
+  ASSERT_EQ(many.density, figure::MarkerDensity::many);
+  EXPECT_EQ(count(render_chart(many, {}, ImageFormat::svg).bytes, "<image"), 0U);
+  EXPECT_EQ(count(render_chart(many, {}, ImageFormat::pdf).bytes, "/Subtype /Image"), 0U);
+}
+
 // Markers lie over the curves at every count: grasps on a curve, few, many or a crowd, keep
 // their colour at their centres, which no curve or curve's halo covers.
 TEST(ChartMarkers, MarkersOnACurveStayVisible) {
@@ -541,10 +679,11 @@ TEST(ChartMarkers, MarkersOnACurveStayVisible) {
     const RenderedImage image = render_image(chart, {});
     int hidden = 0;
     for (int k = 0; k < 20; ++k) {
-      const figure::ChartMarker& marker =
-          chart.markers[static_cast<std::size_t>(k * (count - 1) / 19)];
-      const double x = image.layout.x_of(marker.at.psi2);
-      const double y = image.layout.y_of(marker.at.psi1);
+      // From the grasps themselves: a crowd keeps no markers.
+      const int i = k * (count - 1) / 19;
+      const double psi2 = -1.3 + 2.6 * i / (count - 1);
+      const double x = image.layout.x_of(psi2);
+      const double y = image.layout.y_of(notes_curve(psi2, -0.6));
       // Vermillion: much more red than blue, which neither grey nor white is.
       bool seen = false;
       for (int dy = -1; dy <= 1; ++dy) {
