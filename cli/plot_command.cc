@@ -41,15 +41,20 @@ class ChartingVisitor : public io::GraspVisitor {
       : builder_(builder), keep_going_(keep_going), progress_(progress) {}
 
   bool on_grasp(const io::GraspInput& input) override {
-    builder_.add_grasp(name_of_next_record(input.name.value_or("")), input.grasp);
+    static const std::string kNoName;
+    builder_.add_grasp(input.name ? *input.name : kNoName, input.grasp, count_record());
     return true;
   }
   /// Counts one more good record, whether or not it goes on the chart, and gives the name
   /// the chart shows for it: `name`, or "grasp N" where it is empty.
   std::string name_of_next_record(const std::string& name) {
-    ++records_;
+    const std::size_t number = count_record();
+    return name.empty() ? "grasp " + std::to_string(number) : name;
+  }
+  /// Counts one more good record; its number among the records, from 1.
+  std::size_t count_record() {
     progress_.count();
-    return name.empty() ? "grasp " + std::to_string(records_) : name;
+    return ++records_;
   }
   bool on_record_error(const io::RecordError& error) override {
     ++records_;

@@ -299,12 +299,23 @@ ShadedRegion b4_region(double ratio) {
 }  // namespace
 
 void ChartBuilder::add_grasp(const std::string& name, const GraspConfiguration& grasp) {
+  add_numbered(name, grasp, 0);
+}
+
+void ChartBuilder::add_grasp(const std::string& name, const GraspConfiguration& grasp,
+                             std::size_t number) {
+  add_numbered(name, grasp, number);
+}
+
+void ChartBuilder::add_numbered(const std::string& name, const GraspConfiguration& grasp,
+                                std::size_t number) {
   ++chart_.grasp_count;
   const LiftabilityResult result = classify(grasp);
   ++chart_.outcome_counts[outcome_index(result.outcome)];
   // Made only where the chart may show it: for a crowd, making it for every grasp would
   // take longer than classifying it.
   const auto shown_name = [&] {
+    if (name.empty() && number != 0) return "grasp " + std::to_string(number);
     std::string shown = shown_grasp_name(name);
     return shown.empty() ? "grasp " + std::to_string(chart_.grasp_count) : shown;
   };

@@ -212,6 +212,10 @@ class ChartBuilder {
   /// empty. A name that is empty or only white space reads as "grasp N" (N counting from 1
   /// in input order); a longer one than kLongestShownName characters is cut to it.
   void add_grasp(const std::string& name, const GraspConfiguration& grasp);
+  /// As add_grasp(name, grasp), but an empty name reads as "grasp `number`": for a caller
+  /// that numbers grasps otherwise (among records, bad ones too), without making that
+  /// name for each of a million grasps that the chart does not name.
+  void add_grasp(const std::string& name, const GraspConfiguration& grasp, std::size_t number);
 
   /// The distinct ratios of the grasps inside the chart so far, in order of appearance;
   /// only the first kMaxGraspCurves + 1 are kept.
@@ -229,6 +233,9 @@ class ChartBuilder {
   // Past kMaxSmallMarkers inside grasps the markers so far go into the crowd's grid, and
   // every later one straight there.
   void add_to_crowd(const ChartMarker& marker);
+  // `number` 0 for none: an empty name is then numbered by grasp_count.
+  void add_numbered(const std::string& name, const GraspConfiguration& grasp,
+                    std::size_t number);
   std::size_t crowd_grid_cells_;
   Chart chart_;
   CoincidentPoints coincident_;
