@@ -320,7 +320,9 @@ void ChartBuilder::add_numbered(const std::string& name, const GraspConfiguratio
     return shown.empty() ? "grasp " + std::to_string(chart_.grasp_count) : shown;
   };
   if (result.outcome == Outcome::slide) {
-    if (slides_.size() < kMaxListedSlides) slides_.push_back({shown_name(), result.psi1, result.psi2});
+    if (slides_.size() < kMaxListedSlides) {
+      slides_.push_back({shown_name(), result.psi1, result.psi2});
+    }
     ++chart_.slide_count;
     return;
   }

@@ -1166,7 +1166,8 @@ class ChartPainter {
       const bool after = !sections.empty() && sections.front().heading == "Outcome";
       LegendSection dots{"Dots",
                          {note((chart_.coincident_exact ? "" : "at least ") +
-                               std::to_string(shared_dots_) + " grasps lie at the same point as another, one dot for each "
+                               std::to_string(shared_dots_) +
+                               " grasps lie at the same point as another, one dot for each "
                                "point")}};
       sections.insert(sections.begin() + (after ? 1 : 0), std::move(dots));
     }

@@ -135,7 +135,8 @@ void paint_crowd(cairo_t* cairo, const figure::CrowdGrid& grid, const PageLayout
                  double dot_size) {
   cairo_matrix_t to_device;
   cairo_get_matrix(cairo, &to_device);
-  const bool on_pixels = cairo_surface_get_type(cairo_get_target(cairo)) == CAIRO_SURFACE_TYPE_IMAGE;
+  const bool on_pixels =
+      cairo_surface_get_type(cairo_get_target(cairo)) == CAIRO_SURFACE_TYPE_IMAGE;
   const Box& frame = layout.frame;
   const Box device{to_device.xx * frame.x0 + to_device.x0, to_device.yy * frame.y0 + to_device.y0,
                    to_device.xx * frame.x1 + to_device.x0, to_device.yy * frame.y1 + to_device.y0};
@@ -175,7 +176,8 @@ void paint_crowd(cairo_t* cairo, const figure::CrowdGrid& grid, const PageLayout
     const auto bit = static_cast<std::uint8_t>(1U << outcome_index(outcome));
     if ((grid.outcomes() & bit) == 0) continue;
     cairo_surface_flush(mask_surface.get());
-    std::memset(mask.data, 0, static_cast<std::size_t>(mask.stride) * static_cast<std::size_t>(height));
+    std::memset(mask.data, 0,
+                static_cast<std::size_t>(mask.stride) * static_cast<std::size_t>(height));
     const DotStamps stamps(outcome_shape(outcome), dot_pixels);
     for (std::size_t row = 0; row < cells; ++row) {
       for (std::size_t column = 0; column < cells; ++column) {
