@@ -259,7 +259,9 @@ void CoincidentPoints::add(ChartPoint at) {
 }
 
 void CoincidentPoints::grow() {
-  std::vector<std::uint64_t> old(2 * slots_.size(), 0);
+  // Four times as large each time: every growth puts each point in again and touches new
+  // memory, which for a million points took longer than the look-ups themselves.
+  std::vector<std::uint64_t> old(4 * slots_.size(), 0);
   old.swap(slots_);
   const std::size_t mask = slots_.size() - 1;
   for (const std::uint64_t held : old) {
