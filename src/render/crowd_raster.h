@@ -16,9 +16,11 @@ namespace iglic::render {
 /// zoomed in, but a crowd's dots are a random texture that compresses badly: twice as fine
 /// makes the image four times the bytes and its encoding four times the time.
 inline constexpr double kCrowdRasterPixelsPerPoint = 1;
-/// The longest side of a crowd's image in SVG or PDF: on a large page its pixels get
-/// coarser rather than the file huge.
-inline constexpr double kLargestCrowdRaster = 4096;
+/// The longest side of a crowd's image in SVG or PDF: on a page larger than about 2,300
+/// points its pixels get coarser (where its dots, larger with the page, still span
+/// several) rather than the file huge and slow to write: at 4,096 a 10,000-point page of
+/// 100,000 grasps took 10 MB and 1.8 s, more than their paths did.
+inline constexpr double kLargestCrowdRaster = 2048;
 
 /// Paints a crowd's dots within `cairo`'s current clip: where a cell of `grid` holds a grasp
 /// of an outcome, that outcome's dot (outcome_shape, `dot_size` in page units, filled, no
