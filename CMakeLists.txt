@@ -176,6 +176,7 @@ if(IGLIC_BUILD_RENDER)
     src/render/chart_inset_painter.cc
     src/render/chart_painter.cc
     src/render/chart_renderer.cc
+    src/render/crowd_raster.cc
     src/render/font_faces.cc
     src/render/diagram_symbols.cc
     src/render/object_diagram_drawing.cc

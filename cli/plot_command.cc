@@ -41,15 +41,20 @@ class ChartingVisitor : public io::GraspVisitor {
       : builder_(builder), keep_going_(keep_going), progress_(progress) {}
 
   bool on_grasp(const io::GraspInput& input) override {
-    builder_.add_grasp(name_of_next_record(input.name.value_or("")), input.grasp);
+    static const std::string kNoName;
+    builder_.add_grasp(input.name ? *input.name : kNoName, input.grasp, count_record());
     return true;
   }
   /// Counts one more good record, whether or not it goes on the chart, and gives the name
   /// the chart shows for it: `name`, or "grasp N" where it is empty.
   std::string name_of_next_record(const std::string& name) {
-    ++records_;
+    const std::size_t number = count_record();
+    return name.empty() ? "grasp " + std::to_string(number) : name;
+  }
+  /// Counts one more good record; its number among the records, from 1.
+  std::size_t count_record() {
     progress_.count();
-    return name.empty() ? "grasp " + std::to_string(records_) : name;
+    return ++records_;
   }
   bool on_record_error(const io::RecordError& error) override {
     ++records_;
@@ -158,7 +163,8 @@ int run_plot(const PlotOptions& options) {
   // Objects are recognised by their keys (docs/objects.md, "Plotting objects").
   const bool objects = *input_format != io::InputFormat::csv &&
                        (options.objects || io::input_holds_objects(input.fd()));
-  figure::ChartBuilder builder;
+  figure::ChartBuilder builder(
+      render::crowd_grid_cells(page_options(image), destination->format));
   // The line counts the records read, then says the chart is being drawn (which for
   // millions of grasps takes longer than reading them) until the image is ready.
   ProgressLine progress("plot", objects ? "objects" : "rows", input, options.quiet);
