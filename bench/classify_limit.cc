@@ -114,8 +114,13 @@ int main(int argc, char** argv) {
   }
   constexpr std::size_t kChunk = 1 << 20;
   std::string pending;  // input read and not yet cut into chunks
+  // Each thread's output on a cache line of its own: two strings side by side would share
+  // one, and every append to either would take it from the other thread.
+  struct alignas(64) Output {
+    std::string text;
+  };
   std::vector<std::string> chunks(threads);
-  std::vector<std::string> outputs(threads);
+  std::vector<Output> outputs(threads);
   bool header_done = false;
   bool at_end = false;
   while (!at_end) {
@@ -145,11 +150,11 @@ int main(int argc, char** argv) {
     }
     std::vector<std::thread> workers;
     for (std::size_t i = 1; i < filled; ++i) {
-      workers.emplace_back([&, i] { classify_rows(chunks[i], outputs[i]); });
+      workers.emplace_back([&, i] { classify_rows(chunks[i], outputs[i].text); });
     }
-    if (filled > 0) classify_rows(chunks[0], outputs[0]);
+    if (filled > 0) classify_rows(chunks[0], outputs[0].text);
     for (std::thread& worker : workers) worker.join();
-    for (std::size_t i = 0; i < filled; ++i) write_all(outputs[i]);
+    for (std::size_t i = 0; i < filled; ++i) write_all(outputs[i].text);
   }
   return 0;
 }

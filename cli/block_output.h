@@ -3,7 +3,7 @@
 // thread, and its messages between them, written on the writer thread in input order as
 // the one-thread path would have written them (iglic/io/ordered_blocks.h): the same bytes,
 // the same messages in the same order, the same stop at the first bad record without
-// --keep-going, and failed output stopping the run after the same row.
+// --keep-going, and failed output stopping the run with the same message and status.
 
 #include <atomic>
 #include <cstddef>
@@ -78,8 +78,18 @@ class BlockWriter {
   bool had_bad_record() const { return bad_records_.seen(); }
 
  private:
-  // Row by row, so that failed output stops the run after the same row as on one thread.
+  // Where the output is its rows end to end, a run of rows at once: one copy instead of
+  // one a row, on the thread that all output goes through. Else row by row.
   bool write_rows(const FormattedBlock& block, std::size_t until) {
+    if (!writer_.puts_text_between_rows()) {
+      if (written_ < until) {
+        const std::size_t end = block.row_ends[until - 1];
+        writer_.write_formatted(std::string_view(block.rows).substr(start_, end - start_));
+        start_ = end;
+        written_ = until;
+      }
+      return !sink_.failed();
+    }
     for (; written_ < until; ++written_) {
       const std::size_t end = block.row_ends[written_];
       writer_.write_formatted(std::string_view(block.rows).substr(start_, end - start_));

@@ -297,6 +297,7 @@ class JsonDocumentWriter : public AnalysisWriter {
     append_json_error(output_.text(), error);
     output_.maybe_flush();
   }
+  bool puts_text_between_rows() const override { return true; }
   void write_formatted(std::string_view row) override {
     separate();
     output_.text().append(row);
@@ -329,6 +330,7 @@ class TextWriter : public AnalysisWriter {
     output_.text().append("error: " + error.message + "\noutcome: error\n");
     output_.maybe_flush();
   }
+  bool puts_text_between_rows() const override { return true; }
   void write_formatted(std::string_view row) override {
     separate();
     output_.text().append(row);

@@ -182,6 +182,7 @@ class JsonDocumentWriter : public ResultWriter {
     append_json_error(output_.text(), error);
     output_.maybe_flush();
   }
+  bool puts_text_between_rows() const override { return true; }
   void write_formatted(std::string_view row) override {
     separate();
     output_.text().append(row);
@@ -214,6 +215,7 @@ class TextWriter : public ResultWriter {
     output_.text().append("error: " + error.message + "\noutcome: error\n");
     output_.maybe_flush();
   }
+  bool puts_text_between_rows() const override { return true; }
   void write_formatted(std::string_view row) override {
     separate();
     output_.text().append(row);

@@ -96,7 +96,10 @@ class OrderedBlockRun {
   }
 
  private:
-  struct Slot {
+  // A slot on cache lines of its own: the threads write their slots' vectors and strings
+  // (their sizes, with every row) side by side, and two slots sharing a line would pass it
+  // back and forth between the cores with every write, which costs more than the work.
+  struct alignas(64) Slot {
     Block block{};
     Result result{};
   };

@@ -32,6 +32,10 @@ class ResultWriter {
   /// A row that a row writer of the same format (make_result_row_writer) wrote, with what
   /// this writer puts between rows.
   virtual void write_formatted(std::string_view row) = 0;
+  /// False where the output is its rows end to end (CSV, JSON Lines), so that a run of a
+  /// row writer's rows can go to write_formatted at once; true where text goes between
+  /// them (a JSON document's commas, text's blank lines).
+  virtual bool puts_text_between_rows() const { return false; }
   /// After the last record, also when the run stops early, so a JSON document is closed.
   virtual void end() {}
 };
