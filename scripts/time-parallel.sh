@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Times a CSV batch serially and sharded by GNU parallel on two cores (README, "Many cores,
 # many machines"): `iglic classify` on ROWS random CSV rows (default 1,000,000) from a file,
-# output to /dev/null, as one run, through `parallel --pipe` (1 MB and 10 MB shards) and
-# through `parallel --pipepart` (10 MB shards), RUNS runs each (default 5), interleaved.
-# Reports the median wall time and the speedup over the serial run.
+# output to /dev/null, as one run on one thread (--threads 1), as one run on its own
+# threads (one per core), and on one thread per shard through `parallel --pipe` (1 MB and
+# 10 MB shards) and `parallel --pipepart` (10 MB shards), RUNS runs each (default 5),
+# interleaved. Reports the median wall time and the speedup over the one-thread run.
 # Usage: scripts/time-parallel.sh [ROWS] [RUNS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,10 +17,11 @@ iglic=$PWD/build/release/iglic
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 scripts/random-grasps.sh "$rows" > "$work/in.csv"
-shard="$iglic classify --input - --input-format csv \$([ {#} = 1 ] || echo --no-header)"
+shard="$iglic classify --input - --input-format csv --threads 1 \$([ {#} = 1 ] || echo --no-header)"
 
 python3 - "$runs" \
-  "serial|$iglic classify --input - --input-format csv < $work/in.csv > /dev/null" \
+  "serial|$iglic classify --input - --input-format csv --threads 1 < $work/in.csv > /dev/null" \
+  "own threads|$iglic classify --input - --input-format csv < $work/in.csv > /dev/null" \
   "--pipe -j2|parallel --pipe --keep-order --header : -j2 '$shard' < $work/in.csv > /dev/null" \
   "--pipe --block 10M -j2|parallel --pipe --keep-order --header : --block 10M -j2 '$shard' < $work/in.csv > /dev/null" \
   "--pipepart --block 10M -j2|parallel --pipepart -a $work/in.csv --keep-order --header : --block 10M -j2 '$shard' > /dev/null" \
