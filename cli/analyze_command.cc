@@ -1,7 +1,6 @@
 #include "analyze_command.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdint>
 #include <cstddef>
 #include <functional>
@@ -155,11 +154,10 @@ ParallelRun analyze_lines_in_parallel(const AnalyzeOptions& options, std::size_t
   // flushes before it waits for the next block. Once the writer has stopped the run (a bad
   // object, failed output), the reader stops waiting for a pipe that has nothing more yet,
   // so the run ends as promptly as on one thread.
-  std::atomic<bool> stopped{false};
+  ParallelOutput<io::AnalysisWriter> output(writer, sink, options.keep_going, progress);
   io::LineReader reader(input.fd());
-  reader.set_wait(wait_for_input_unless_stopped(input.fd(), stopped));
+  reader.set_wait(wait_for_input_unless_stopped(input.fd(), output.stopped()));
   io::LineBlockCutter cutter(reader);
-  BlockWriter<io::AnalysisWriter> block_writer(writer, sink, options.keep_going);
   io::OrderedBlockStages<InputBlock, FormattedBlock> stages;
   stages.read = [&cutter, &reader](InputBlock& block) {
     if (!cutter.next(block.lines)) return false;
@@ -177,27 +175,12 @@ ParallelRun analyze_lines_in_parallel(const AnalyzeOptions& options, std::size_t
           analyzed.input_bytes_through = block.input_bytes_through;
         });
   };
-  // The progress line is drawn where the messages are written, on the writer thread, and
-  // counts what has been written: the input read ahead is not done yet.
-  std::uint64_t bytes_written_through = 0;
-  progress.measure_bytes_with([&bytes_written_through] { return bytes_written_through; });
-  stages.write = [&block_writer, &stopped, &progress, &bytes_written_through](FormattedBlock& block) {
-    const bool go_on = block_writer.write(block);
-    bytes_written_through = block.input_bytes_through;
-    progress.count(block.row_ends.size());
-    if (go_on) return true;
-    stopped = true;
-    return false;
-  };
-  stages.before_waiting = [&sink, &progress] {
-    sink.flush();
-    progress.check();
-  };
+  output.set_stages(stages);
   // Enough blocks in flight to keep every worker busy while the writer writes one.
   const bool finished = io::run_ordered_blocks(threads, 4 * threads, stages);
-  progress.finish();  // before bytes_written_through goes
+  progress.finish();  // before the output goes
   ParallelRun run;
-  run.had_bad_record = block_writer.had_bad_record();
+  run.had_bad_record = output.had_bad_record();
   run.outcome = finished ? cutter.outcome(input.name())
                          : io::ReadOutcome{io::ReadOutcome::Kind::stopped, {}};
   return run;

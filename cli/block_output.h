@@ -14,9 +14,11 @@
 #include <string_view>
 #include <vector>
 
+#include "iglic/io/ordered_blocks.h"
 #include "iglic/io/streams.h"
 #include "iglic/io/unknown_key_warnings.h"
 #include "bad_records.h"
+#include "progress.h"
 
 namespace iglic::cli {
 
@@ -105,6 +107,48 @@ class BlockWriter {
   io::UnknownKeyWarnings warnings_;
   std::size_t written_{0};
   std::size_t start_{0};
+};
+
+/// The writer thread's part of a parallel run, the same for every command: each block's
+/// rows and messages through a BlockWriter, counted on the progress line, which measures
+/// how far into the input the blocks written so far reach (the input read ahead is not
+/// done yet); the output flushed and the progress line redrawn before the writer waits for
+/// the next block; and stopped() once the writer has stopped the run.
+template <class Writer>
+class ParallelOutput {
+ public:
+  /// `progress` measures this run from now on: call its finish() before this goes.
+  ParallelOutput(Writer& writer, io::OutputSink& sink, bool keep_going, ProgressLine& progress)
+      : block_writer_(writer, sink, keep_going), sink_(sink), progress_(progress) {
+    progress_.measure_bytes_with([this] { return bytes_written_through_; });
+  }
+  ParallelOutput(const ParallelOutput&) = delete;
+  ParallelOutput& operator=(const ParallelOutput&) = delete;
+
+  /// Sets the writer thread's stages of `stages`.
+  template <class Block>
+  void set_stages(io::OrderedBlockStages<Block, FormattedBlock>& stages) {
+    stages.write = [this](FormattedBlock& block) {
+      const bool go_on = block_writer_.write(block);
+      bytes_written_through_ = block.input_bytes_through;
+      progress_.count(block.row_ends.size());
+      if (!go_on) stopped_ = true;
+      return go_on;
+    };
+    stages.before_waiting = [this] {
+      sink_.flush();
+      progress_.check();
+    };
+  }
+  bool had_bad_record() const { return block_writer_.had_bad_record(); }
+  const std::atomic<bool>& stopped() const { return stopped_; }
+
+ private:
+  BlockWriter<Writer> block_writer_;
+  io::OutputSink& sink_;
+  ProgressLine& progress_;
+  std::atomic<bool> stopped_{false};
+  std::uint64_t bytes_written_through_{0};
 };
 
 /// For LineReader::set_wait on a parallel run's input `fd`: waits until it is readable,

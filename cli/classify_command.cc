@@ -1,7 +1,6 @@
 #include "classify_command.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -90,13 +89,11 @@ struct GraspBlock {
   std::vector<io::GraspInput> grasps{};  ///< The first `count` are the block's.
   std::size_t count{0};
   std::vector<Note> notes{};
-  std::size_t text_bytes{0};  ///< Of the names and messages: what makes a block large.
   std::uint64_t input_bytes_through{};
 
   void clear() {
     count = 0;  // the grasps stay, so that their names' storage is reused
     notes.clear();
-    text_bytes = 0;
   }
   void add(const io::GraspInput& input) {
     if (count == grasps.size()) {
@@ -105,16 +102,14 @@ struct GraspBlock {
       grasps[count] = input;
     }
     ++count;
-    if (input.name) text_bytes += input.name->size();
   }
 };
 
 // Grasps to a block: the number that keeps the hand-over between threads rare (a block's
-// rows are about 100 kB of CSV) and the blocks in flight small. Long names (a line may
-// hold a megabyte) end a block sooner, so that memory stays bounded by a few megabytes
-// per block in flight whatever the input.
+// rows are about 100 kB of CSV) and the blocks in flight small. A block is also handed
+// over before every read of the input (64 kB, or one line where it is longer), so it
+// holds no more than what a read brought, however long the names.
 constexpr std::size_t kGraspsPerBlock = 1024;
-constexpr std::size_t kTextBytesPerBlock = std::size_t{1} << 20;
 
 // On the main thread: fills blocks with what the reader finds, and hands each over when it
 // is full, when the reader would wait for input (so that a pipeline's rows keep coming),
@@ -135,7 +130,6 @@ class GraspBlockFiller : public io::GraspVisitor {
     GraspBlock* block = current();
     if (block == nullptr) return false;
     block->notes.push_back({block->count, error, {}});
-    block->text_bytes += error.message.size();
     if (keep_going_) {
       hand_over_if_full(*block);
       return true;
@@ -144,10 +138,7 @@ class GraspBlockFiller : public io::GraspVisitor {
     return false;
   }
   void on_warning(std::string_view message) override {
-    if (GraspBlock* block = current()) {
-      block->notes.push_back({block->count, {}, std::string(message)});
-      block->text_bytes += message.size();
-    }
+    if (GraspBlock* block = current()) block->notes.push_back({block->count, {}, std::string(message)});
   }
 
   /// Hands over the block filled so far, if any, as reaching `input_bytes_through`.
@@ -164,10 +155,7 @@ class GraspBlockFiller : public io::GraspVisitor {
 
  private:
   void hand_over_if_full(const GraspBlock& block) {
-    if (block.count + block.notes.size() >= kGraspsPerBlock ||
-        block.text_bytes >= kTextBytesPerBlock) {
-      hand_over();
-    }
+    if (block.count + block.notes.size() >= kGraspsPerBlock) hand_over();
   }
   GraspBlock* current() {
     if (block_ == nullptr) {
@@ -222,8 +210,7 @@ ParallelRun classify_in_parallel(const ClassifyOptions& options, std::size_t thr
                                  const io::InputFile& input, io::InputFormat input_format,
                                  io::ResultWriter& writer, io::OutputSink& sink,
                                  io::OutputFormat format, ProgressLine& progress) {
-  std::atomic<bool> stopped{false};
-  BlockWriter<io::ResultWriter> block_writer(writer, sink, options.keep_going);
+  ParallelOutput<io::ResultWriter> output(writer, sink, options.keep_going, progress);
   io::OrderedBlockStages<GraspBlock, FormattedBlock> stages;
   stages.make_worker = [format, keep_going = options.keep_going]() {
     return std::function<void(const GraspBlock&, FormattedBlock&)>(
@@ -231,22 +218,7 @@ ParallelRun classify_in_parallel(const ClassifyOptions& options, std::size_t thr
           classify_block(block, format, keep_going, formatted);
         });
   };
-  // The progress line is drawn where the messages are written, on the writer thread, and
-  // counts what has been written: the input read ahead is not done yet.
-  std::uint64_t bytes_written_through = 0;
-  progress.measure_bytes_with([&bytes_written_through] { return bytes_written_through; });
-  stages.write = [&](FormattedBlock& block) {
-    const bool go_on = block_writer.write(block);
-    bytes_written_through = block.input_bytes_through;
-    progress.count(block.row_ends.size());
-    if (go_on) return true;
-    stopped = true;
-    return false;
-  };
-  stages.before_waiting = [&sink, &progress] {
-    sink.flush();
-    progress.check();
-  };
+  output.set_stages(stages);
 
   ParallelRun run;
   {
@@ -257,14 +229,14 @@ ParallelRun classify_in_parallel(const ClassifyOptions& options, std::size_t thr
     // the writer thread owns the output. Once the writer has stopped the run, the reader
     // stops waiting for a pipe that has nothing more yet.
     io::LineReader reader(input.fd(), [&filler] { filler.hand_over(); });
-    reader.set_wait(wait_for_input_unless_stopped(input.fd(), stopped));
+    reader.set_wait(wait_for_input_unless_stopped(input.fd(), output.stopped()));
     filler.set_bytes_consumed([&reader] { return reader.bytes_consumed(); });
     run.outcome = io::read_grasps(reader, input_format, input.name(), filler);
     filler.hand_over();
     if (!blocks.finish()) run.outcome = io::ReadOutcome{io::ReadOutcome::Kind::stopped, {}};
   }
-  progress.finish();  // before bytes_written_through goes
-  run.had_bad_record = block_writer.had_bad_record();
+  progress.finish();  // before the output goes
+  run.had_bad_record = output.had_bad_record();
   return run;
 }
 

@@ -8,20 +8,12 @@
 #include <memory>
 #include <vector>
 
+#include "cairo_handles.h"
 #include "canvas.h"
 #include "style.h"
 
 namespace iglic::render {
 namespace {
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* surface) const { cairo_surface_destroy(surface); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* cairo) const { cairo_destroy(cairo); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using Context = std::unique_ptr<cairo_t, ContextDeleter>;
 
 // Positions of a dot within a pixel that are told apart, each way: at an eighth of a pixel
 // the stamped dot lies within a sixteenth of where it was asked for.

@@ -13,6 +13,7 @@
 #include <ctime>
 #include <memory>
 
+#include "cairo_handles.h"
 #include "font_faces.h"
 #include "canvas.h"
 
@@ -102,15 +103,6 @@ std::string encode_png(cairo_surface_t* surface) {
   if (!written) out.clear();
   return out;
 }
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* surface) const { cairo_surface_destroy(surface); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* cairo) const { cairo_destroy(cairo); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using Context = std::unique_ptr<cairo_t, ContextDeleter>;
 
 PageLayout draw_on(cairo_surface_t* surface, double scale, const Painter& paint,
                    std::string& error) {

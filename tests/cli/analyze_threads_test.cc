@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "support/run_binary.h"
+#include "support/thread_runs.h"
 
 namespace iglic::testing {
 namespace {
@@ -76,25 +77,6 @@ std::string random_stream(std::size_t count, std::size_t first_bad, unsigned see
     text += '\n';
   }
   return text;
-}
-
-void expect_same_run(const ProcessResult& one, const ProcessResult& many) {
-  EXPECT_EQ(many.exit_status, one.exit_status);
-  EXPECT_EQ(many.standard_output, one.standard_output);
-  EXPECT_EQ(many.standard_error, one.standard_error);
-}
-
-// Runs `arguments` (the input path or "-" among them) with one thread and with several,
-// feeding `input` to standard input, and expects the same run.
-void expect_same_for_any_threads(std::vector<std::string> arguments,
-                                 const std::string& input = {}) {
-  arguments.insert(arguments.end(), {"--threads", "1"});
-  const ProcessResult one = run_iglic(arguments, input);
-  for (const char* threads : {"2", "8"}) {
-    SCOPED_TRACE(std::string("threads ") + threads);
-    arguments.back() = threads;
-    expect_same_run(one, run_iglic(arguments, input));
-  }
 }
 
 // Every file of the object corpus read as JSON Lines (a JSON document's lines are each a

@@ -7,36 +7,19 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "support/run_binary.h"
+#include "support/thread_runs.h"
 
 namespace iglic::testing {
 namespace {
 
 const std::vector<std::string> kFormats{"csv", "jsonl", "json", "text"};
-
-void expect_same_run(const ProcessResult& one, const ProcessResult& many) {
-  EXPECT_EQ(many.exit_status, one.exit_status);
-  EXPECT_EQ(many.standard_output, one.standard_output);
-  EXPECT_EQ(many.standard_error, one.standard_error);
-}
-
-// Runs `arguments` with one thread and with several, feeding `input` to standard input,
-// and expects the same run.
-void expect_same_for_any_threads(std::vector<std::string> arguments,
-                                 const std::string& input = {}) {
-  arguments.insert(arguments.end(), {"--threads", "1"});
-  const ProcessResult one = run_iglic(arguments, input);
-  for (const char* threads : {"2", "8"}) {
-    SCOPED_TRACE(std::string("threads ") + threads);
-    arguments.back() = threads;
-    expect_same_run(one, run_iglic(arguments, input));
-  }
-}
 
 // A grasp row of CSV: name,psi1,psi2,ratio,tg_ratio, and sometimes an unknown column.
 // Mostly good grasps, and among them (after `first_bad` rows) bad ones: an angle that is
@@ -219,6 +202,25 @@ TEST(ClassifyThreads, LineOverTheLimitIsTheSame) {
   stream.append("long,").append(1 << 21, '1').append(",0,0.7,-0.5\n");
   stream.append("after,pi,-pi/4,-0.75,-0.5\n");
   expect_same_for_any_threads({"classify", "--input", "-", "--input-format", "csv"}, stream);
+}
+
+// Memory stays bounded by the blocks in flight however long the names: a block is handed
+// over before each read of the input, so it ends long before its 1,024 grasps where those
+// would be 90 MB of names.
+// (Written to a file a row at a time: a child's peak memory counts this process's memory
+// when it was forked, so the 90 MB are never held here.)
+TEST(ClassifyThreads, LongNamesKeepMemoryBounded) {
+  const std::string path = make_scratch_directory("ClassifyThreadsLongNames") + "/long.csv";
+  {
+    std::ofstream file(path, std::ios::binary);
+    file << "name,psi1,psi2,ratio\n";
+    const std::string name(900'000, 'n');
+    for (int i = 0; i < 100; ++i) file << name << ",pi,-pi/4,-0.75\n";
+  }
+  const ProcessResult result = run_iglic({"classify", "--input", path, "--threads", "2"});
+  EXPECT_EQ(result.exit_status, 0);
+  EXPECT_EQ(result.standard_output_lines, 101u);
+  EXPECT_LT(result.peak_resident_kib, 48 * 1024);
 }
 
 // A pipeline sees each row as soon as its line has been read, while more input is still

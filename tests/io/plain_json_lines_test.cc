@@ -45,7 +45,7 @@ struct Transcript : GraspVisitor {
 };
 
 // The grasp reader with its plain-line path turned off: every line goes the stream's way.
-class StreamOnly final : public JsonRecordReader {
+class StreamOnly : public JsonRecordReader {
  public:
   explicit StreamOnly(GraspJsonReader& reader) : reader_(reader) {}
   std::string_view record_name() const override { return reader_.record_name(); }
@@ -74,49 +74,20 @@ class StreamOnly final : public JsonRecordReader {
     return reader_.hand_over_unreadable(std::move(place), std::move(problem));
   }
 
- private:
+ protected:
   GraspJsonReader& reader_;
 };
 
-// The reader's plain-line path, counting the lines it takes.
-class Counting final : public JsonRecordReader {
+// The reader with its plain-line path, counting the lines it takes.
+class Counting final : public StreamOnly {
  public:
-  explicit Counting(GraspJsonReader& reader) : reader_(reader), stream_(reader) {}
-  std::string_view record_name() const override { return stream_.record_name(); }
-  std::string record_shape() const override { return stream_.record_shape(); }
-  void begin_record(const JsonPosition& position) override { stream_.begin_record(position); }
-  void scalar(const JsonScalar& scalar, const JsonPath& path,
-              const JsonPosition& position) override {
-    stream_.scalar(scalar, path, position);
-  }
-  JsonNext begin_container(JsonContainer container, const JsonPath& path,
-                           const JsonPosition& position) override {
-    return stream_.begin_container(container, path, position);
-  }
-  void end_container(JsonContainer container, const JsonPath& path,
-                     const JsonPosition& position) override {
-    stream_.end_container(container, path, position);
-  }
-  void fault(std::string place, std::string problem) override {
-    stream_.fault(std::move(place), std::move(problem));
-  }
-  void end_record(const JsonPath& path, const JsonPosition& position) override {
-    stream_.end_record(path, position);
-  }
-  bool hand_over() override { return stream_.hand_over(); }
-  bool hand_over_unreadable(std::string place, std::string problem) override {
-    return stream_.hand_over_unreadable(std::move(place), std::move(problem));
-  }
+  using StreamOnly::StreamOnly;
   std::optional<bool> read_plain_line(std::string_view line) override {
     const std::optional<bool> handled = reader_.read_plain_line(line);
     if (handled) ++plain_lines;
     return handled;
   }
   std::size_t plain_lines{0};
-
- private:
-  GraspJsonReader& reader_;
-  StreamOnly stream_;
 };
 
 struct Run {
