@@ -220,7 +220,10 @@ TEST(ClassifyThreads, LongNamesKeepMemoryBounded) {
   const ProcessResult result = run_iglic({"classify", "--input", path, "--threads", "2"});
   EXPECT_EQ(result.exit_status, 0);
   EXPECT_EQ(result.standard_output_lines, 101u);
+#if !defined(__SANITIZE_ADDRESS__)
+  // (AddressSanitizer keeps freed memory in quarantine: its resident size says nothing.)
   EXPECT_LT(result.peak_resident_kib, 48 * 1024);
+#endif
 }
 
 // A pipeline sees each row as soon as its line has been read, while more input is still
