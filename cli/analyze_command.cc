@@ -1,13 +1,11 @@
 #include "analyze_command.h"
 
-#include <algorithm>
 #include <cstdint>
 #include <cstddef>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <variant>
 #include <vector>
 
@@ -220,8 +218,7 @@ int run_analyze(const AnalyzeOptions& options) {
   ProgressLine progress("analyze", "objects", input, options.quiet);
   progress.make_way_for(sink, target.fd());
   const auto writer = io::make_analysis_writer(format, sink, options.keep_going);
-  const std::size_t threads =
-      options.threads.value_or(std::max<std::size_t>(1, std::thread::hardware_concurrency()));
+  const std::size_t threads = thread_count(options.threads);
   io::ReadOutcome outcome;
   bool had_bad_record = false;
   if (!options.no_header) writer->begin();

@@ -5,6 +5,7 @@
 // the same messages in the same order, the same stop at the first bad record without
 // --keep-going, and failed output stopping the run with the same message and status.
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "iglic/io/ordered_blocks.h"
@@ -21,6 +23,11 @@
 #include "progress.h"
 
 namespace iglic::cli {
+
+/// The threads a batch runs on: `threads` (--threads) where given, else one per core.
+inline std::size_t thread_count(const std::optional<std::size_t>& threads) {
+  return threads.value_or(std::max<std::size_t>(1, std::thread::hardware_concurrency()));
+}
 
 /// What a block says between its rows, and after how many of them.
 struct BlockMessage {

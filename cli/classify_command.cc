@@ -1,6 +1,5 @@
 #include "classify_command.h"
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -8,7 +7,6 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -337,8 +335,7 @@ int classify_stream(const ClassifyOptions& options) {
   ProgressLine progress("classify", "rows", input, options.quiet);
   progress.make_way_for(sink, target.fd());
   const auto writer = io::make_result_writer(format, sink, options.keep_going);
-  const std::size_t threads =
-      options.threads.value_or(std::max<std::size_t>(1, std::thread::hardware_concurrency()));
+  const std::size_t threads = thread_count(options.threads);
   io::ReadOutcome outcome;
   bool had_bad_record = false;
   if (!options.no_header) writer->begin();
