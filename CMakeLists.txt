@@ -99,6 +99,7 @@ endfunction()
 # The core: the mechanics and the chart's geometry. Eigen only.
 iglic_add_layer(core
   src/core/angles.cc
+  src/core/boundary_path.cc
   src/core/chart_geometry.cc
   src/core/contact_warnings.cc
   src/core/finger_feasibility.cc

@@ -23,6 +23,7 @@ endfunction()
 
 iglic_add_test(core_tests
   SOURCES core/angles_test.cc
+          core/boundary_path_test.cc
           core/boundary_tolerance_test.cc
           core/chart_geometry_test.cc
           core/contact_warnings_test.cc

@@ -9,15 +9,6 @@
 namespace iglic {
 namespace {
 
-HorizontalPush push_of(const PlacedFinger& finger) {
-  // Regions S (10) and S' (11): cos psi is at most 1 in size, so that is its scale.
-  switch (sign_with_tolerance(std::cos(finger.normal_angle), 1.0)) {
-    case -1: return HorizontalPush::toward_minus_x;
-    case 1: return HorizontalPush::toward_plus_x;
-    default: return HorizontalPush::neither;
-  }
-}
-
 std::string direction_words(HorizontalPush push) {
   switch (push) {
     case HorizontalPush::toward_minus_x: return "toward -x";
@@ -30,41 +21,76 @@ std::string direction_words(HorizontalPush push) {
 
 }  // namespace
 
-TwoFingerAnalysis analyze_two_fingers(const PlacedObject& object, std::size_t a, std::size_t b) {
-  assert(a != b && a < object.fingers.size() && b < object.fingers.size());
-  const HorizontalPush push_a = push_of(object.fingers[a]);
-  const HorizontalPush push_b = push_of(object.fingers[b]);
-  TwoFingerGrasp grasp;
-  if (push_a == HorizontalPush::toward_minus_x && push_b == HorizontalPush::toward_plus_x) {
-    grasp.finger_1 = a;
-    grasp.finger_2 = b;
-  } else if (push_b == HorizontalPush::toward_minus_x && push_a == HorizontalPush::toward_plus_x) {
-    grasp.finger_1 = b;
-    grasp.finger_2 = a;
-  } else {
-    return FingersDoNotOppose{{a, b},
-                              {object.fingers[a].name, object.fingers[b].name},
-                              {push_a, push_b}};
+HorizontalPush horizontal_push(double normal_angle) {
+  // Regions S (10) and S' (11): cos psi is at most 1 in size, so that is its scale.
+  switch (sign_with_tolerance(std::cos(normal_angle), 1.0)) {
+    case -1: return HorizontalPush::toward_minus_x;
+    case 1: return HorizontalPush::toward_plus_x;
+    default: return HorizontalPush::neither;
   }
-  const PlacedFinger& finger_1 = object.fingers[grasp.finger_1];
-  const PlacedFinger& finger_2 = object.fingers[grasp.finger_2];
+}
+
+std::optional<ChartLabelling> label_for_chart(const std::array<FingerContact, 2>& fingers,
+                                              const SupportedWeight& support) {
+  const HorizontalPush push_a = horizontal_push(fingers[0].normal_angle);
+  const HorizontalPush push_b = horizontal_push(fingers[1].normal_angle);
+  ChartLabelling labelling;
+  if (push_a == HorizontalPush::toward_minus_x && push_b == HorizontalPush::toward_plus_x) {
+    labelling.finger_1 = 0;
+    labelling.finger_2 = 1;
+  } else if (push_b == HorizontalPush::toward_minus_x && push_a == HorizontalPush::toward_plus_x) {
+    labelling.finger_1 = 1;
+    labelling.finger_2 = 0;
+  } else {
+    return std::nullopt;
+  }
+  const FingerContact& finger_1 = fingers[labelling.finger_1];
+  const FingerContact& finger_2 = fingers[labelling.finger_2];
   const double psi1 = finger_1.normal_angle;
   const double psi2 = finger_2.normal_angle;
-  grasp.contact_3 = object.contact_3;
-  grasp.contact_4 = object.contact_4;
-  grasp.centre_of_gravity = object.centre_of_gravity;
-
   // q = p1 + lambda n1 on the vertical through contact 4 (docs/model.md, conventions).
-  const double lambda = (object.contact_4.x - finger_1.point.x) / std::cos(psi1);
-  grasp.summing_point = {object.contact_4.x, finger_1.point.y + lambda * std::sin(psi1)};
-  const PlanarPoint q = grasp.summing_point;
+  const double lambda = (support.contact_4.x - finger_1.point.x) / std::cos(psi1);
+  labelling.summing_point = {support.contact_4.x, finger_1.point.y + lambda * std::sin(psi1)};
+  const PlanarPoint q = labelling.summing_point;
   // + 0.0 turns a negative zero (a finger level with q) into zero, as a reader expects.
-  grasp.t2 = moment_arm(finger_2.point, psi2, q) + 0.0;
+  labelling.t2 = moment_arm(finger_2.point, psi2, q) + 0.0;
   // The support's normals and the weight are exactly vertical, so their moment arms are
   // differences of x alone: t3 = x3 - x4 and t_g = x4 - x_g (q lies on x = x4). Through
   // moment_arm, cos(pi/2) = 6e-17 times the height of q would put them an ulp off.
-  grasp.t3 = object.contact_3.x - q.x;
-  grasp.t_g = q.x - object.centre_of_gravity.x;
+  labelling.t3 = support.contact_3.x - q.x;
+  labelling.t_g = q.x - support.centre_of_gravity.x;
+  // + 0.0 as for t2: t2 = 0 over t3 < 0 would give a ratio of -0.
+  labelling.configuration = {psi1, psi2, labelling.t2 / labelling.t3 + 0.0,
+                             labelling.t_g / labelling.t3};
+  return labelling;
+}
+
+TwoFingerAnalysis analyze_two_fingers(const PlacedObject& object, std::size_t a, std::size_t b) {
+  assert(a != b && a < object.fingers.size() && b < object.fingers.size());
+  const PlacedFinger& finger_a = object.fingers[a];
+  const PlacedFinger& finger_b = object.fingers[b];
+  const std::optional<ChartLabelling> labelling = label_for_chart(
+      {{{finger_a.point, finger_a.normal_angle}, {finger_b.point, finger_b.normal_angle}}},
+      {object.contact_3, object.contact_4, object.centre_of_gravity});
+  if (!labelling) {
+    return FingersDoNotOppose{{a, b},
+                              {finger_a.name, finger_b.name},
+                              {horizontal_push(finger_a.normal_angle), horizontal_push(finger_b.normal_angle)}};
+  }
+  TwoFingerGrasp grasp;
+  grasp.finger_1 = labelling->finger_1 == 0 ? a : b;
+  grasp.finger_2 = labelling->finger_2 == 0 ? a : b;
+  const PlacedFinger& finger_1 = object.fingers[grasp.finger_1];
+  const double psi1 = finger_1.normal_angle;
+  const double psi2 = object.fingers[grasp.finger_2].normal_angle;
+  grasp.contact_3 = object.contact_3;
+  grasp.contact_4 = object.contact_4;
+  grasp.centre_of_gravity = object.centre_of_gravity;
+  grasp.summing_point = labelling->summing_point;
+  const PlanarPoint q = grasp.summing_point;
+  grasp.t2 = labelling->t2;
+  grasp.t3 = labelling->t3;
+  grasp.t_g = labelling->t_g;
 
   // Eq. (1): W about q, moment arms in units of |t3| so that its rows have like sizes
   // (which leaves the null space as it is). t1 and t4 are zero but for rounding.
@@ -92,8 +118,7 @@ TwoFingerAnalysis analyze_two_fingers(const PlacedObject& object, std::size_t a,
   grasp.n23 = direction(2);
   grasp.n24 = direction(3);
 
-  // + 0.0 as for t2: t2 = 0 over t3 < 0 would give a ratio of -0.
-  grasp.configuration = {psi1, psi2, grasp.t2 / grasp.t3 + 0.0, grasp.t_g / grasp.t3};
+  grasp.configuration = labelling->configuration;
   assert(!grasp_configuration_error(grasp.configuration));
   grasp.result = classify(grasp.configuration);
   return grasp;

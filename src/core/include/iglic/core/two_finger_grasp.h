@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <variant>
 
@@ -39,8 +40,43 @@ struct TwoFingerGrasp {
   LiftabilityResult result{};          ///< classify(configuration).
 };
 
+/// Where a finger touches and the direction it pushes: all the chart needs of it.
+struct FingerContact {
+  PlanarPoint point{};    ///< Length units.
+  double normal_angle{};  ///< psi, the inward normal's direction, radians.
+};
+
+/// What the support and the weight give the chart: contacts 3 and 4 and the centre of
+/// gravity, in the support's frame.
+struct SupportedWeight {
+  PlanarPoint contact_3{};
+  PlanarPoint contact_4{};
+  PlanarPoint centre_of_gravity{};
+};
+
+/// Two fingers labelled for the chart, with the moment arms about q in closed form.
+struct ChartLabelling {
+  std::size_t finger_1{};  ///< 0 or 1: which of the two contacts is in region S.
+  std::size_t finger_2{};
+  PlanarPoint summing_point{};  ///< q, length units.
+  double t2{};
+  double t3{};
+  double t_g{};
+  GraspConfiguration configuration{};  ///< psi1, psi2, t2/t3 and t_g/t3.
+};
+
+/// The chart's labelling and configuration of two finger contacts, by the closed forms
+/// of docs/model.md ("From an object to the chart"), without the null space that
+/// analyze_two_fingers adds: empty where the fingers do not oppose along x. The weight
+/// must pass strictly between the support contacts (7) for the configuration to be valid.
+std::optional<ChartLabelling> label_for_chart(const std::array<FingerContact, 2>& fingers,
+                                              const SupportedWeight& support);
+
 /// Which way a finger pushes along x: its inward normal's cos, with the boundary tolerance.
 enum class HorizontalPush { toward_minus_x, neither, toward_plus_x };
+
+/// The push of a finger whose inward normal has direction `normal_angle`, radians.
+HorizontalPush horizontal_push(double normal_angle);
 
 /// Two fingers that do not push against each other along x: neither labelling puts one
 /// in region S and the other in S', so no squeeze holds the object on the frictionless
