@@ -81,6 +81,13 @@ BoundaryLocation BoundaryPath::locate_on_edge(std::size_t edge, double at) const
   return {edge, at, {a.x + at * (b.x - a.x), a.y + at * (b.y - a.y)}, edge_normal_[edge]};
 }
 
+BoundaryLocation BoundaryPath::slide(const PlacedFinger& finger, double distance) const {
+  if (distance == 0.0) return {finger.edge, finger.at, finger.point, finger.normal_angle};
+  BoundaryLocation landed = locate(arc_length(finger) + distance);
+  if (!finger.vertex && landed.edge == finger.edge) landed.normal_angle = finger.normal_angle;
+  return landed;
+}
+
 bool BoundaryPath::slide_stays_reachable(double from, double distance) const {
   double wrapped = std::fmod(from, perimeter_);
   if (wrapped < 0.0) wrapped += perimeter_;

@@ -52,6 +52,21 @@ TEST(BoundaryPath, CrossingAVertexTurnsTheNormal) {
   EXPECT_EQ(path.locate(6.0 + 2.5).edge, 1U);
 }
 
+// A finger keeps the normal the input gave it while it stays on its edge; a finger
+// given at a vertex takes the normal of the edge it slides onto.
+TEST(BoundaryPath, AGivenNormalStaysOnItsOwnEdge) {
+  ObjectDescription description{"", {{{0, 0}, {2, 0}, {2, 1}, {0, 1}}}, {}, {},
+                                {{EdgePosition{1, 0.5}, "", 3.0},
+                                 {PlanarPoint{0, 1}, "", -0.5}}};
+  const PlacedObject object = std::get<PlacedObject>(place_object(description));
+  const BoundaryPath path(object);
+  EXPECT_EQ(path.slide(object.fingers[0], 0.2).normal_angle, 3.0);
+  EXPECT_NEAR(path.slide(object.fingers[0], 0.6).normal_angle, -kHalfPi, kExact);
+  EXPECT_EQ(path.slide(object.fingers[1], 0.0).normal_angle, -0.5);
+  EXPECT_NEAR(path.slide(object.fingers[1], -0.1).normal_angle, -kHalfPi, kExact);
+  EXPECT_NEAR(path.slide(object.fingers[1], 0.1).normal_angle, 0.0, kExact);
+}
+
 // A slide that ends on, or passes over, the part resting on the support leaves the
 // reachable boundary.
 TEST(BoundaryPath, SlidesOntoTheSupportAreNotReachable) {

@@ -60,6 +60,13 @@ class BoundaryPath {
   /// The point `at` of edge `edge`.
   BoundaryLocation locate_on_edge(std::size_t edge, double at) const;
 
+  /// Where `finger` touches after sliding `distance` (either sign) along the boundary,
+  /// with the normal it then pushes along: for a distance of zero the finger as placed; on
+  /// its own edge its normal as placed (the input's, where it gave one); anywhere else,
+  /// and off a vertex, the inward normal of the edge it lands on. Reachability is
+  /// slide_stays_reachable's question.
+  BoundaryLocation slide(const PlacedFinger& finger, double distance) const;
+
   /// True where the straight slide from arc length `from` by `distance` (either sign)
   /// stays on the reachable boundary: it neither ends on the part resting on the support
   /// nor passes a vertex that lies on it.
