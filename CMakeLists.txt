@@ -99,8 +99,10 @@ endfunction()
 # The core: the mechanics and the chart's geometry. Eigen only.
 iglic_add_layer(core
   src/core/angles.cc
+  src/core/arc_margin.cc
   src/core/boundary_path.cc
   src/core/chart_geometry.cc
+  src/core/chart_margins.cc
   src/core/contact_warnings.cc
   src/core/finger_feasibility.cc
   src/core/liftability.cc

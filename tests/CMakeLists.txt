@@ -23,9 +23,11 @@ endfunction()
 
 iglic_add_test(core_tests
   SOURCES core/angles_test.cc
+          core/arc_margin_test.cc
           core/boundary_path_test.cc
           core/boundary_tolerance_test.cc
           core/chart_geometry_test.cc
+          core/chart_margins_test.cc
           core/contact_warnings_test.cc
           core/finger_feasibility_test.cc
           core/liftability_test.cc

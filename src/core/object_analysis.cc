@@ -9,6 +9,7 @@ ObjectAnalysis analyze_object(PlacedObject object, double near_vertex_fraction) 
   analysis.warnings = contact_warnings(object, near_vertex_fraction);
   if (object.fingers.size() == 2) {
     analysis.two_fingers = analyze_two_fingers(object, 0, 1);
+    analysis.arc_margin = arc_margin(object, BoundaryPath(object), outcome_of(*analysis.two_fingers));
   } else {
     analysis.fingers = analyze_fingers(object);
   }

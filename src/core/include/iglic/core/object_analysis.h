@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "iglic/core/arc_margin.h"
 #include "iglic/core/contact_warnings.h"
 #include "iglic/core/finger_feasibility.h"
 #include "iglic/core/object.h"
@@ -23,6 +24,9 @@ struct ObjectAnalysis {
   /// With three fingers or more: the exact answers and the paper's rule.
   std::optional<MultiFingerAnalysis> fingers{};
   std::vector<ContactWarning> warnings{};
+  /// With two fingers: the smallest slide of one finger that changes the outcome; empty
+  /// where it changes at zero displacement.
+  std::optional<ArcMargin> arc_margin{};
 };
 
 /// The analysis of `object`, which came from place_object. Contacts within
