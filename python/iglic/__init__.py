@@ -160,8 +160,8 @@ def classify(psi1: ArrayLike | str, psi2: ArrayLike | str, ratio: ArrayLike | st
     numpy arrays of the broadcast shape (0-d for scalars), with the keys of
     CLASSIFY_FIELDS: psi1 reduced to [0, 2pi), psi2 to (-pi, pi], ratio, tg_ratio
     (float64, NaN where unknown), outcome (fixed-width str), outcome_code (int8, the index
-    in OUTCOMES), and n21, n23, n24, c2_star, c1_star (float64, NaN where unknown) -- the
-    values the CLI prints.
+    in OUTCOMES), and n21, n23, n24, c2_star, c1_star, margin_angle, margin_ratio (float64,
+    NaN where unknown) -- the values the CLI prints.
 
     Raises ValueError, with the CLI's sentence and the element's index, for a value the
     model refuses (NaN, infinity, tg_ratio outside (-1, 0)), for text that is not a number,

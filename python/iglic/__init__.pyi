@@ -12,7 +12,7 @@ __version__: str
 #: break34, break3or4.
 OUTCOMES: tuple[str, ...]
 #: classify's keys, in order: psi1, psi2, ratio, tg_ratio, outcome, outcome_code, n21, n23,
-#: n24, c2_star, c1_star.
+#: n24, c2_star, c1_star, margin_angle, margin_ratio.
 CLASSIFY_FIELDS: tuple[str, ...]
 #: analyze's record keys, in order (docs/objects.md lists each).
 ANALYSIS_FIELDS: tuple[str, ...]

@@ -55,7 +55,7 @@ class Records(unittest.TestCase):
         record = iglic.analyze(BLOCK)
         result = iglic.classify(record["psi1"], record["psi2"], record["ratio"], record["tg_ratio"])
         self.assertEqual(str(result["outcome"]), record["outcome"])
-        for key in ("n21", "n23", "n24", "c2_star", "c1_star"):
+        for key in ("n21", "n23", "n24", "c2_star", "c1_star", "margin_angle", "margin_ratio"):
             value = np.nan if record[key] is None else record[key]
             np.testing.assert_array_equal(result[key], value, err_msg=key)
 

@@ -25,7 +25,7 @@ class Shapes(unittest.TestCase):
         self.assertEqual(tuple(result), iglic.CLASSIFY_FIELDS)
         self.assertEqual(iglic.CLASSIFY_FIELDS,
                          ("psi1", "psi2", "ratio", "tg_ratio", "outcome", "outcome_code", "n21",
-                          "n23", "n24", "c2_star", "c1_star"))
+                          "n23", "n24", "c2_star", "c1_star", "margin_angle", "margin_ratio"))
 
     # Scalars give 0-d arrays: numbers as float64, the outcome as str, its code as int8.
     def test_scalars_give_zero_dimensional_arrays(self):

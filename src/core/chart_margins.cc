@@ -53,17 +53,22 @@ struct Interval {
 CurveDistance distance_to_curve(ChartPoint p, double ratio, double bound) {
   const double a = p.psi2;
   const double b = p.psi1;
-  CurveDistance best{bound, p};
+  // Squared distances throughout; one square root at the end.
+  double best_squared = bound * bound;
+  ChartPoint nearest = p;
   const auto consider = [&](double x, double y) {
-    const double d = std::hypot(x - a, y - b);
-    if (d < best.distance) best = {d, {x, y}};
+    const double d = (x - a) * (x - a) + (y - b) * (y - b);
+    if (d < best_squared) {
+      best_squared = d;
+      nearest = {x, y};
+    }
   };
+  const auto answer = [&] { return CurveDistance{std::sqrt(best_squared), nearest}; };
   const double lo = std::max(kChartPsi2Min, a - bound);
   const double hi = std::min(kChartPsi2Max, a + bound);
-  if (!(lo < hi)) return best;
+  if (!(lo < hi)) return answer();
 
   // The pieces on which C is monotonic, so that a piece lies in the box its ends span.
-  std::vector<Interval> stack;
   std::array<double, 3> cuts{lo, hi, hi};
   std::size_t cut_count = 2;
   if (std::abs(ratio) > 1.0) {
@@ -78,33 +83,45 @@ CurveDistance distance_to_curve(ChartPoint p, double ratio, double bound) {
     heights[i] = curve_psi1_on_chart(cuts[i], ratio);
     consider(cuts[i], heights[i]);
   }
+  // Straight above or below P, C is at most |C(a) - b| away.
+  consider(a, curve_psi1_on_chart(a, ratio));
+  std::vector<Interval> stack;
   for (std::size_t i = 0; i + 1 < cut_count; ++i) {
     stack.push_back({cuts[i], heights[i], cuts[i + 1], heights[i + 1]});
   }
 
-  // Branch and bound down to leaves a ten-thousandth of the window wide; the distance to
-  // a leaf's box is a rigorous lower bound for the curve's points over it.
+  // Branch and bound down to leaves whose boxes measure a hundredth of the window across
+  // and up (so that where C is steep, near the edges for |r| near 1, leaves are narrower);
+  // the distance to a piece's box is a rigorous lower bound for the curve's points over it.
   const auto lower_bound = [a, b](const Interval& piece) {
     const double dx = std::max({piece.x0 - a, 0.0, a - piece.x1});
     const double dy = std::max({std::min(piece.y0, piece.y1) - b, 0.0,
                                 b - std::max(piece.y0, piece.y1)});
-    return std::hypot(dx, dy);
+    return dx * dx + dy * dy;
   };
-  const double leaf_width = 1e-4 * (hi - lo);
+  const double leaf_size = 1e-2 * (hi - lo);
   std::vector<Interval> leaves;
   while (!stack.empty()) {
     const Interval piece = stack.back();
     stack.pop_back();
-    if (lower_bound(piece) >= best.distance) continue;
-    if (piece.x1 - piece.x0 <= leaf_width) {
+    if (lower_bound(piece) >= best_squared) continue;
+    if ((piece.x1 - piece.x0) + std::abs(piece.y1 - piece.y0) <= leaf_size) {
       leaves.push_back(piece);
       continue;
     }
     const double mid = 0.5 * (piece.x0 + piece.x1);
     const double y = curve_psi1_on_chart(mid, ratio);
     consider(mid, y);
-    stack.push_back({piece.x0, piece.y0, mid, y});
-    stack.push_back({mid, y, piece.x1, piece.y1});
+    // The half nearer P first, so that its points tighten the bound for the other.
+    const Interval left{piece.x0, piece.y0, mid, y};
+    const Interval right{mid, y, piece.x1, piece.y1};
+    if (lower_bound(left) < lower_bound(right)) {
+      stack.push_back(right);
+      stack.push_back(left);
+    } else {
+      stack.push_back(left);
+      stack.push_back(right);
+    }
   }
 
   // In a leaf that may still hold a nearer point, the squared distance's derivative
@@ -115,13 +132,11 @@ CurveDistance distance_to_curve(ChartPoint p, double ratio, double bound) {
     return (x - a) + (c.y - b) * c.slope;
   };
   for (const Interval& leaf : leaves) {
-    if (lower_bound(leaf) >= best.distance) continue;
+    if (lower_bound(leaf) >= best_squared) continue;
     // The chart's edges are limits of C, where its slope may be 0/0: stay a hair inside.
     double left = std::max(leaf.x0, std::nextafter(kChartPsi2Min, 0.0));
     double right = std::min(leaf.x1, std::nextafter(kChartPsi2Max, 0.0));
-    double h_left = h(left);
-    double h_right = h(right);
-    if (!(h_left < 0.0 && h_right > 0.0)) continue;
+    if (!(h(left) < 0.0 && h(right) > 0.0)) continue;
     double x = 0.5 * (left + right);
     for (int iteration = 0; iteration < 100 && right - left > 4e-16 * (1.0 + std::abs(x));
          ++iteration) {
@@ -131,11 +146,12 @@ CurveDistance distance_to_curve(ChartPoint p, double ratio, double bound) {
       (hx < 0.0 ? left : right) = x;
       const double slope = 1.0 + c.slope * c.slope + (c.y - b) * c.bend;
       const double newton = x - hx / slope;
+      if (std::abs(newton - x) <= 1e-16 * (1.0 + std::abs(x))) break;
       x = slope > 0.0 && newton > left && newton < right ? newton : 0.5 * (left + right);
     }
     consider(x, curve_psi1_on_chart(x, ratio));
   }
-  return best;
+  return answer();
 }
 
 std::optional<RatioChange> first_outcome_change(const GraspConfiguration& grasp, double from,

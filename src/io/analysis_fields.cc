@@ -196,4 +196,14 @@ AnalysisValue paper_rule_agrees(const ObjectAnalysis& analysis) {
                  fingers.rule_agrees_on_lift_clear);
 }
 
+// The slide of one finger along the boundary that changes the outcome, and which finger
+// slides (as finger1 and finger2 name fingers); unknown where none is found.
+AnalysisValue margin_arc(const ObjectAnalysis& analysis) {
+  return analysis.arc_margin ? number(analysis.arc_margin->distance) : AnalysisValue{};
+}
+
+AnalysisValue margin_arc_finger(const ObjectAnalysis& analysis) {
+  return analysis.arc_margin ? finger(analysis, analysis.arc_margin->finger) : AnalysisValue{};
+}
+
 }  // namespace iglic::io::analysis_values

@@ -1,5 +1,6 @@
 #include "iglic/io/explain.h"
 
+#include "iglic/core/chart_margins.h"
 #include "iglic/core/number_format.h"
 
 namespace iglic::io {
@@ -16,9 +17,74 @@ std::string optional_number(const std::optional<double>& value) {
   return value ? number(*value) : std::string("undefined");
 }
 
+// The boundary of the chart that a margin names, as a reader knows it.
+std::string boundary_words(const AngleMargin& margin) {
+  switch (margin.boundary) {
+    case ChartBoundary::left_edge: return "the chart's left edge (psi2 = -pi/2)";
+    case ChartBoundary::right_edge: return "the chart's right edge (psi2 = pi/2)";
+    case ChartBoundary::bottom_edge: return "the chart's bottom edge (psi1 = pi/2)";
+    case ChartBoundary::top_edge: return "the chart's top edge (psi1 = 3pi/2)";
+    case ChartBoundary::curve_c: return "C";
+    case ChartBoundary::trade_curve:
+      return "the curve where break3 and break4 trade places (C for -t2/t_g = " +
+             number(margin.curve_ratio) + ")";
+  }
+  return "";
+}
+
+// "margin: P lies 0.0606 rad below C at its psi2, 0.0439 rad from its nearest point
+// (margin_angle); across C the grasp would jam."
+std::string angle_margin_words(const AngleMargin& margin, const LiftabilityResult& result) {
+  if (margin.radius == 0.0) {
+    return "margin: P lies on " + boundary_words(margin) +
+           ", so the smallest change of psi1 or psi2 changes the outcome (margin_angle 0).\n";
+  }
+  std::string text = "margin: P lies ";
+  const bool curve =
+      margin.boundary == ChartBoundary::curve_c || margin.boundary == ChartBoundary::trade_curve;
+  if (curve) {
+    const double height = curve_psi1_on_chart(result.psi2, margin.curve_ratio);
+    text += number(std::abs(result.psi1 - height)) + " rad " + (margin.above ? "above " : "below ") +
+            boundary_words(margin) + " at its psi2, " + number(margin.radius) +
+            " rad from its nearest point (margin_angle); across ";
+    text += margin.boundary == ChartBoundary::curve_c ? "C" : "it";
+  } else {
+    text += number(margin.radius) + " rad from " + boundary_words(margin) +
+            ", its nearest change (margin_angle); across it";
+  }
+  text += " the grasp would ";
+  text += outcome_verb(margin.beyond);
+  return text + ".\n";
+}
+
+// "margin: t2/t3 may change by 0.0429 (margin_ratio): at t2/t3 = -0.7071 the grasp would jam."
+std::string ratio_margin_words(const RatioMargin& margin) {
+  if (margin.change == 0.0) {
+    return "margin: the smallest change of t2/t3 changes the outcome (margin_ratio 0).\n";
+  }
+  std::string text = "margin: t2/t3 may change by " + number(margin.change) +
+                     " with the angles held (margin_ratio); at t2/t3 = " + number(margin.ratio) +
+                     " the grasp would ";
+  text += outcome_verb(margin.beyond);
+  return text + ".\n";
+}
+
 }  // namespace
 
-std::string explain_classification(const GraspInput& input, const LiftabilityResult& result) {
+std::string_view outcome_verb(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::slide: return "slide away";
+    case Outcome::jam: return "jam";
+    case Outcome::break3: return "break contact 3 (left)";
+    case Outcome::break4: return "break contact 4 (right)";
+    case Outcome::break34: return "break both support contacts at once";
+    case Outcome::break3or4: return "break contact 3 or 4";
+  }
+  return "";
+}
+
+std::string explain_classification(const GraspInput& input, const LiftabilityResult& result,
+                                   std::string_view more_margins) {
   const GraspConfiguration& grasp = input.grasp;
   const double ratio = grasp.ratio;
   std::string text;
@@ -57,6 +123,7 @@ std::string explain_classification(const GraspInput& input, const LiftabilityRes
             "balance along the frictionless support, so squeezing slides the object away. (With "
             "both fingers on the other sides, name them the other way round: finger 1 is the "
             "one pushing toward -x, and t2/t3 changes with the labels.)\n";
+    text.append(more_margins);
     text += "outcome: slide\n";
     return text;
   }
@@ -111,6 +178,13 @@ std::string explain_classification(const GraspInput& input, const LiftabilityRes
     text += "liftoff begins at c2* = " + number(*result.c2_star) + " mg, c1* = " +
             number(*result.c1_star) + " mg.\n";
   }
+  if (const std::optional<AngleMargin> margin = angle_margin(grasp, result)) {
+    text += angle_margin_words(*margin, result);
+  }
+  if (const std::optional<RatioMargin> margin = ratio_margin(grasp, result)) {
+    text += ratio_margin_words(*margin);
+  }
+  text.append(more_margins);
   text += "outcome: ";
   text += outcome_name(result.outcome);
   text += "\n";

@@ -51,11 +51,32 @@ std::string answer_words(std::string_view question, const std::optional<ForceWit
 
 std::string yes_no(bool value) { return value ? "yes" : "no"; }
 
+// "margin: moving finger 0 (thumb) 0.2 along the boundary toward vertex 2 makes the grasp
+// jam (margin_arc), at (2, 0.5) on edge 1."
+std::string arc_margin_words(const ObjectAnalysis& analysis) {
+  if (!analysis.arc_margin) {
+    return "margin: sliding a finger the least bit along the boundary changes the outcome "
+           "(margin_arc empty).\n";
+  }
+  const ArcMargin& margin = *analysis.arc_margin;
+  std::string text = "margin: moving " + finger_words(analysis.object, margin.finger) + " " +
+                     number(margin.distance) + " along the boundary toward vertex " +
+                     std::to_string(margin.toward_vertex);
+  if (margin.beyond) {
+    text.append(" makes the grasp ").append(outcome_verb(*margin.beyond));
+  } else {
+    text += " brings it to the part of the boundary resting on the support";
+  }
+  return text + " (margin_arc), at " + point(margin.where.point) + " on edge " +
+         std::to_string(margin.where.edge) + ".\n";
+}
+
 void explain_two_fingers(std::string& text, const ObjectAnalysis& analysis) {
   const PlacedObject& object = analysis.object;
   if (const auto* reason = std::get_if<FingersDoNotOppose>(&*analysis.two_fingers)) {
     text += "Regions: finger 1 must push toward -x (region S) and finger 2 toward +x (region "
             "S'), but " + describe(*reason) + ".\n";
+    text += arc_margin_words(analysis);
     text += "outcome: slide\n";
     return;
   }
@@ -71,7 +92,7 @@ void explain_two_fingers(std::string& text, const ObjectAnalysis& analysis) {
           number(*grasp.configuration.tg_ratio) + ".\n";
   const GraspInput input{object.name.empty() ? std::nullopt : std::optional(object.name),
                          grasp.configuration};
-  text += explain_classification(input, grasp.result);
+  text += explain_classification(input, grasp.result, arc_margin_words(analysis));
 }
 
 void explain_more_fingers(std::string& text, const ObjectAnalysis& analysis) {

@@ -151,6 +151,38 @@ TEST(AnalyzeFormats, FieldsInTheirOrder) {
             "1.5,1,3,0.5");
 }
 
+// The margins come last. Example (16)'s finger 2 sits on an edge along which t2/t3 changes
+// by 1/|t3| = 0.25 per unit of arc, so the ratio margin 0.75 - sqrt(2)/2 (C lies at
+// t2/t3 = -sin(psi1 - psi2)/cos psi1 = -sqrt(2)/2) is reached after 4 times as much arc:
+// 3 - 2 sqrt(2), the grasp jamming there.
+TEST(AnalyzeFormats, MarginsComeLast) {
+  const ProcessResult result = run_iglic({"analyze", "samples/objects.json", "--format", "jsonl"});
+  ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+  const std::vector<json> records = records_of(result);
+  std::vector<std::string> keys;
+  for (const auto& item : records.front().items()) keys.push_back(item.key());
+  EXPECT_EQ(std::vector<std::string>(keys.end() - 4, keys.end()),
+            (std::vector<std::string>{"margin_angle", "margin_ratio", "margin_arc",
+                                      "margin_arc_finger"}));
+  const json p1 = record_named(records, "paper-example-16");
+  expect_near_exact(p1["margin_ratio"], 0.75 - std::sqrt(0.5));
+  expect_near_exact(p1["margin_arc"], 3 - 2 * std::sqrt(2.0));
+  EXPECT_EQ(p1["margin_arc_finger"], "finger 2");
+  EXPECT_NEAR(p1["margin_angle"].get<double>(), 0.0439168, 1e-7);
+  // Three fingers: no margins; a grasp on C (the block, level fingers): none to spare.
+  const json three = record_named(records, "three-fingers-lift-clear");
+  EXPECT_TRUE(three["margin_angle"].is_null() && three["margin_arc"].is_null());
+  const json block = record_named(records, "block");
+  EXPECT_EQ(block["margin_angle"], 0.0);
+  EXPECT_TRUE(block["margin_arc"].is_null());
+  const ProcessResult text = run_iglic({"analyze", "samples/objects.json", "--format", "text"});
+  EXPECT_TRUE(contains(text.standard_output,
+                       "margin: moving finger 1 (finger 2) 0.1715729 along the boundary toward "
+                       "vertex 3 makes the grasp jam (margin_arc), at (0.6213203, 3.62132) on "
+                       "edge 3.\n"))
+      << text.standard_output;
+}
+
 // A JSON input gives a JSON document by default, {"analyses": [...]}; JSON Lines gives
 // JSON Lines; text walks the geometry and then Fig. 5, ending with the outcome.
 TEST(AnalyzeFormats, DefaultsFollowTheInputAndTextExplains) {

@@ -49,7 +49,9 @@ TEST(ClassifyOne, JsonFormatIsAGraspsDocument) {
   EXPECT_TRUE(std::regex_search(result.standard_output,
                                 std::regex("^\\{\"grasps\": \\[\n\\{\"name\":null,\"psi1\":3.66519"
                                            "1429188092,.*\"outcome\":\"break3\".*\"c2_star\":0.7"
-                                           "142857142857143,\"c1_star\":0.5832118435198043\\}\n"
+                                           "142857142857143,\"c1_star\":0.5832118435198043,"
+                                           "\"margin_angle\":0.7853981633974483,\"margin_ratio\":"
+                                           "0.5505707546386576\\}\n"
                                            "\\]\\}\n$")))
       << result.standard_output;
 }
@@ -95,7 +97,9 @@ TEST(ClassifyStream, SampleCsvCoversEveryOutcome) {
   EXPECT_EQ(result.exit_status, 0) << result.standard_error;
   const std::vector<std::string> lines = lines_of(result.standard_output);
   ASSERT_EQ(lines.size(), 9u);
-  EXPECT_EQ(lines[0], "name,psi1,psi2,ratio,tg_ratio,outcome,n21,n23,n24,c2_star,c1_star");
+  EXPECT_EQ(lines[0],
+            "name,psi1,psi2,ratio,tg_ratio,outcome,n21,n23,n24,c2_star,c1_star,margin_angle,"
+            "margin_ratio");
   const std::vector<std::string> outcomes{"break4", "break3",    "jam",    "slide",
                                           "break3or4", "break34", "break3", "break4"};
   for (std::size_t i = 0; i < outcomes.size(); ++i) {

@@ -104,26 +104,48 @@ TEST(ChartMargins, EdgesSlidesAndKnifeEdges) {
   EXPECT_EQ(ratio_margin(both, result)->change, 0.0);
 }
 
-// distance_to_curve against the minimum over a million points of C, on curves of every
-// shape: corner to corner (|r| < 1), arches (r > 1) and sags (r < -1).
+// The least distance from p to points of C sampled along psi2 and, through C's inverse,
+// along psi1 (sin(psi1 - psi2) = -r cos psi1, so psi2 = psi1 - asin(-r cos psi1) or
+// psi1 - pi + asin(-r cos psi1)), so that where C is nearly vertical it is sampled too.
+double sampled_distance(ChartPoint p, double r, int samples) {
+  double nearest = 10.0;
+  const auto consider = [&](double x, double y) {
+    nearest = std::min(nearest, std::hypot(x - p.psi2, y - p.psi1));
+  };
+  for (int i = 0; i <= samples; ++i) {
+    const double x = kChartPsi2Min + (kChartPsi2Max - kChartPsi2Min) * i / samples;
+    consider(x, curve_psi1_on_chart(x, r));
+    const double y = kChartPsi1Min + (kChartPsi1Max - kChartPsi1Min) * i / samples;
+    const double k = -r * std::cos(y);
+    if (std::abs(k) > 1.0) continue;
+    for (const double x_of_y : {y - std::asin(k), y - kPi + std::asin(k)}) {
+      const double reduced = normalize_to_minus_pi_pi(x_of_y);
+      if (reduced > kChartPsi2Min && reduced < kChartPsi2Max &&
+          std::abs(curve_psi1(reduced, r) - y) < 1e-9) {
+        consider(reduced, y);
+      }
+    }
+  }
+  return nearest;
+}
+
+// distance_to_curve against sampled points of C, on curves of every shape: corner to
+// corner (|r| < 1), arches (r > 1), sags (r < -1), and curves with |r| within 1e-5 of 1,
+// which turn almost at right angles within microradians of the chart's edges.
 TEST(ChartMargins, CurveDistanceIsTheMinimumOverTheCurve) {
   std::mt19937_64 random{77};
   std::uniform_real_distribution<double> psi2(-kHalfPi, kHalfPi);
   std::uniform_real_distribution<double> psi1(kHalfPi, kPi + kHalfPi);
   std::uniform_real_distribution<double> ratio(-3.0, 3.0);
-  for (int trial = 0; trial < 20; ++trial) {
+  std::uniform_real_distribution<double> near_one(-1e-5, 1e-5);
+  for (int trial = 0; trial < 40; ++trial) {
     const ChartPoint p{psi2(random), psi1(random)};
-    const double r = ratio(random);
+    const double r = trial < 20 ? ratio(random) : (trial % 2 ? 1.0 : -1.0) + near_one(random);
     const CurveDistance found = distance_to_curve(p, r, 10.0);
-    double sampled = 10.0;
-    constexpr int kSamples = 500'000;
-    for (int i = 0; i <= kSamples; ++i) {
-      const double x = kChartPsi2Min + (kChartPsi2Max - kChartPsi2Min) * i / kSamples;
-      sampled = std::min(sampled, std::hypot(x - p.psi2, curve_psi1_on_chart(x, r) - p.psi1));
-    }
+    const double sampled = sampled_distance(p, r, 200'000);
     EXPECT_LE(found.distance, sampled + 1e-15) << "trial " << trial << " r " << r;
-    // Samples 6e-6 rad apart come within a few 1e-6 of the nearest point.
-    EXPECT_NEAR(found.distance, sampled, 2e-6) << "trial " << trial << " r " << r;
+    // Samples 1.6e-5 rad apart along either axis come within a few 1e-6 of the nearest point.
+    EXPECT_NEAR(found.distance, sampled, 5e-6) << "trial " << trial << " r " << r;
     EXPECT_NEAR(found.nearest.psi1, curve_psi1_on_chart(found.nearest.psi2, r), 1e-12);
   }
 }

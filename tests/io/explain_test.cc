@@ -54,5 +54,26 @@ TEST(ExplainClassification, BothBreakableComparesTheLiftoffForces) {
   EXPECT_TRUE(text.ends_with("outcome: break3\n"));
 }
 
+// The margins say how far the grasp is from changing, and into what, before the outcome.
+// Example (16): P1 lies 0.0606 rad below C1 straight down, 0.0439 rad from it at a right
+// angle; t2/t3 may rise by 0.0429 to -sqrt(2)/2, where n24 = 0 and the grasp jams.
+TEST(ExplainClassification, MarginsSayWhatChangesTheOutcome) {
+  const std::string text = explained({kPi, -kPi / 4, -0.75, -0.5});
+  EXPECT_TRUE(contains(text, "margin: P lies 0.06058593 rad below C at its psi2, 0.04391684 rad "
+                             "from its nearest point (margin_angle); across C the grasp would "
+                             "jam.\n"))
+      << text;
+  EXPECT_TRUE(contains(text, "margin: t2/t3 may change by 0.04289322 with the angles held "
+                             "(margin_ratio); at t2/t3 = -0.7071068 the grasp would jam.\n"))
+      << text;
+  EXPECT_TRUE(text.ends_with("outcome: break4\n"));
+  // Near the bottom edge, beyond which the object slides.
+  EXPECT_TRUE(contains(explained({kPi / 2 + 0.01, 0.0, -5.0, -0.5}),
+                       "margin: P lies 0.01 rad from the chart's bottom edge (psi1 = pi/2), its "
+                       "nearest change (margin_angle); across it the grasp would slide away.\n"));
+  // Outside the chart there are no margins.
+  EXPECT_FALSE(contains(explained({kPi / 3, 0.0, 0.5, std::nullopt}), "margin"));
+}
+
 }  // namespace
 }  // namespace iglic::io

@@ -15,7 +15,7 @@ TEST(RecordFields, AreTheContractFieldsInOrder) {
   for (const RecordField& field : kRecordFields) names.push_back(field.name);
   EXPECT_EQ(names, (std::vector<std::string_view>{"name", "psi1", "psi2", "ratio", "tg_ratio",
                                                   "outcome", "n21", "n23", "n24", "c2_star",
-                                                  "c1_star"}));
+                                                  "c1_star", "margin_angle", "margin_ratio"}));
 }
 
 // Every input field has the setter of its type and every field a value for result rows.

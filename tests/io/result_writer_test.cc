@@ -42,17 +42,19 @@ std::string written(OutputFormat format, bool error_column = false) {
 // The CSV columns are the contract's, in its order; unknown values are empty cells.
 TEST(CsvWriter, WritesTheContractColumns) {
   EXPECT_EQ(written(OutputFormat::csv),
-            "name,psi1,psi2,ratio,tg_ratio,outcome,n21,n23,n24,c2_star,c1_star\n"
+            "name,psi1,psi2,ratio,tg_ratio,outcome,n21,n23,n24,c2_star,c1_star,margin_angle,"
+            "margin_ratio\n"
             "P1,3.141592653589793,-0.7853981633974483,-0.75,-0.5,break4,0.7071067811865476,0.75,"
-            "-0.04289321881345254,11.656854249492364,8.242640687119273\n"
-            "bad,,,,,error,,,,,\n");
+            "-0.04289321881345254,11.656854249492364,8.242640687119273,0.043916839628118334,"
+            "0.04289321881345254\n"
+            "bad,,,,,error,,,,,,,\n");
 }
 
 // With --keep-going an error column carries each bad record's message, quoted.
 TEST(CsvWriter, ErrorColumnCarriesTheMessage) {
   const std::string text = written(OutputFormat::csv, true);
-  EXPECT_NE(text.find("c1_star,error\n"), std::string::npos);
-  EXPECT_NE(text.find("bad,,,,,error,,,,,,\"in:3: column psi2: \"\"x\"\" is not an angle\"\n"),
+  EXPECT_NE(text.find("margin_ratio,error\n"), std::string::npos);
+  EXPECT_NE(text.find("bad,,,,,error,,,,,,,,\"in:3: column psi2: \"\"x\"\" is not an angle\"\n"),
             std::string::npos);
 }
 
@@ -65,7 +67,7 @@ TEST(JsonLinesWriter, WritesOneParsableObjectPerLine) {
   for (const auto& item : first.items()) keys.push_back(item.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"name", "psi1", "psi2", "ratio", "tg_ratio",
                                             "outcome", "n21", "n23", "n24", "c2_star",
-                                            "c1_star"}));
+                                            "c1_star", "margin_angle", "margin_ratio"}));
   EXPECT_EQ(first["outcome"], "break4");
   const nlohmann::json second = nlohmann::json::parse(text.substr(newline + 1));
   EXPECT_EQ(second["outcome"], "error");

@@ -93,6 +93,8 @@ AnalysisValue paper_rule_break3(const ObjectAnalysis& analysis);
 AnalysisValue paper_rule_break4(const ObjectAnalysis& analysis);
 AnalysisValue paper_rule_lift_clear(const ObjectAnalysis& analysis);
 AnalysisValue paper_rule_agrees(const ObjectAnalysis& analysis);
+AnalysisValue margin_arc(const ObjectAnalysis& analysis);
+AnalysisValue margin_arc_finger(const ObjectAnalysis& analysis);
 
 }  // namespace analysis_values
 
@@ -104,12 +106,13 @@ inline constexpr AnalysisField kClassifyField{kRecordFields[index].name, Analysi
 
 /// The fields in the order every format writes them: the object's name, classify's
 /// fields, the two fingers on the chart, the geometry in the input's length unit, the
-/// warnings, and for three fingers or more the exact answers and the paper's rule. A row
+/// warnings, for three fingers or more the exact answers and the paper's rule, and last
+/// the margins (classify's two, then the slide along the boundary). A row
 /// of an object that could not be analysed adds kErrorField after them, as classify's do.
-inline constexpr std::array<AnalysisField, 32> kAnalysisFields = [] {
+inline constexpr std::array<AnalysisField, 36> kAnalysisFields = [] {
   namespace v = analysis_values;
   using K = AnalysisFieldKind;
-  return std::array<AnalysisField, 32>{{
+  return std::array<AnalysisField, 36>{{
       {"name", K::text, v::name, v::error_name},
       kClassifyField<v::classify_field("psi1")>,
       kClassifyField<v::classify_field("psi2")>,
@@ -142,6 +145,10 @@ inline constexpr std::array<AnalysisField, 32> kAnalysisFields = [] {
       {"paper_rule_break4", K::boolean, v::paper_rule_break4, v::unknown},
       {"paper_rule_lift_clear", K::boolean, v::paper_rule_lift_clear, v::unknown},
       {"paper_rule_agrees", K::boolean, v::paper_rule_agrees, v::unknown},
+      kClassifyField<v::classify_field("margin_angle")>,
+      kClassifyField<v::classify_field("margin_ratio")>,
+      {"margin_arc", K::number, v::margin_arc, v::unknown},
+      {"margin_arc_finger", K::text, v::margin_arc_finger, v::unknown},
   }};
 }();
 

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "iglic/core/chart_margins.h"
 #include "iglic/core/liftability.h"
 #include "iglic/core/outcome.h"
 #include "iglic/io/grasp_reader.h"
@@ -160,6 +161,22 @@ inline constexpr std::array kRecordFields = {
         .name = "c1_star",
         .value = [](const GraspInput&, const LiftabilityResult& result) {
           return FieldValue::of_number(result.c1_star);
+        },
+    },
+    // The margins (core/chart_margins.h): radians in the chart plane, and a change of the
+    // ratio; unknown for slide.
+    RecordField{
+        .name = "margin_angle",
+        .value = [](const GraspInput& input, const LiftabilityResult& result) {
+          const std::optional<AngleMargin> margin = angle_margin(input.grasp, result);
+          return margin ? FieldValue::of_number(margin->radius) : FieldValue{};
+        },
+    },
+    RecordField{
+        .name = "margin_ratio",
+        .value = [](const GraspInput& input, const LiftabilityResult& result) {
+          const std::optional<RatioMargin> margin = ratio_margin(input.grasp, result);
+          return margin ? FieldValue::of_number(margin->change) : FieldValue{};
         },
     },
 };
