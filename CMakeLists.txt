@@ -105,6 +105,7 @@ iglic_add_layer(core
   src/core/chart_margins.cc
   src/core/contact_warnings.cc
   src/core/finger_feasibility.cc
+  src/core/grasp_plan.cc
   src/core/liftability.cc
   src/core/number_format.cc
   src/core/object_analysis.cc

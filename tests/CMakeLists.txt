@@ -30,6 +30,7 @@ iglic_add_test(core_tests
           core/chart_margins_test.cc
           core/contact_warnings_test.cc
           core/finger_feasibility_test.cc
+          core/grasp_plan_test.cc
           core/liftability_test.cc
           core/mirror_symmetry_test.cc
           core/number_format_test.cc

@@ -45,12 +45,17 @@ std::optional<RatioChange> change_along_edge(std::size_t finger, const FingerCon
 std::optional<ArcMargin> arc_margin(const PlacedObject& object, const BoundaryPath& path,
                                     Outcome outcome) {
   if (object.fingers.size() != 2) return std::nullopt;
-  const SupportedWeight support = support_of(object);
+  return arc_margin(path, support_of(object), {&object.fingers[0], &object.fingers[1]}, outcome);
+}
+
+std::optional<ArcMargin> arc_margin(const BoundaryPath& path, const SupportedWeight& support,
+                                    const std::array<const PlacedFinger*, 2>& fingers,
+                                    Outcome outcome) {
   const std::size_t n = path.edge_count();
   std::optional<ArcMargin> best;
   for (std::size_t finger = 0; finger < 2; ++finger) {
-    const PlacedFinger& moving = object.fingers[finger];
-    const PlacedFinger& still = object.fingers[1 - finger];
+    const PlacedFinger& moving = *fingers[finger];
+    const PlacedFinger& still = *fingers[1 - finger];
     const FingerContact other{still.point, still.normal_angle};
     for (const bool forward : {true, false}) {
       // The first edge: the finger's own, or from a vertex the edge on that side of it;

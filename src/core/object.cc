@@ -129,7 +129,8 @@ std::variant<PlacedFinger, FingerProblem> place_finger(const FingerDescription& 
 
 }  // namespace
 
-std::variant<PlacedObject, ObjectError> place_object(const ObjectDescription& object) {
+std::variant<PlacedObject, ObjectError> place_object(const ObjectDescription& object,
+                                                     FingerPlacement fingers) {
   if (auto error = polygon_error(object.polygon)) return ObjectError{*error};
   if (object.centre_of_gravity && !is_finite(*object.centre_of_gravity)) {
     return CentreOfGravityNotFinite{*object.centre_of_gravity};
@@ -191,6 +192,7 @@ std::variant<PlacedObject, ObjectError> place_object(const ObjectDescription& ob
     return WeightOutsideSupport{xg, x3, x4};
   }
 
+  if (fingers == FingerPlacement::ignore) return placed;
   const std::size_t count = object.fingers.size();
   if (count < kMinFingers || count > kMaxFingers) return FingerCountOutOfRange{count};
   for (std::size_t i = 0; i < count; ++i) {

@@ -9,12 +9,14 @@
 // A finger that would reach the part of the boundary resting on the support leaves the
 // reachable boundary, and that counts as a change too.
 
+#include <array>
 #include <cstddef>
 #include <optional>
 
 #include "iglic/core/boundary_path.h"
 #include "iglic/core/object.h"
 #include "iglic/core/outcome.h"
+#include "iglic/core/two_finger_grasp.h"
 
 namespace iglic {
 
@@ -35,6 +37,13 @@ struct ArcMargin {
 /// for objects with other than two fingers. Precondition: `object` came from
 /// place_object.
 std::optional<ArcMargin> arc_margin(const PlacedObject& object, const BoundaryPath& path,
+                                    Outcome outcome);
+
+/// The same for two fingers on the boundary of `path` with the support and weight of
+/// `support`, without a whole object: what the planner asks of every pair it sweeps.
+/// ArcMargin::finger is 0 or 1, the index in `fingers`.
+std::optional<ArcMargin> arc_margin(const BoundaryPath& path, const SupportedWeight& support,
+                                    const std::array<const PlacedFinger*, 2>& fingers,
                                     Outcome outcome);
 
 /// Where finger `finger` of a two-finger object touches after a slide of `distance` (either

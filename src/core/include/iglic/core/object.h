@@ -172,10 +172,15 @@ using ObjectError =
     std::variant<PolygonError, CentreOfGravityNotFinite, RestEdgeOutOfRange, RestEdgeNotOnHull,
                  RestsOnOnePoint, WeightOutsideSupport, FingerCountOutOfRange, FingerError>;
 
+/// Whether place_object places the description's fingers too, or the object alone (for
+/// the planner, which brings its own fingers and ignores any the input gives).
+enum class FingerPlacement { place, ignore };
+
 /// The placed object, or the first reason it cannot be placed: the polygon
 /// (polygon_error), the centre of gravity, the edge to rest on, the resting (7), the number
-/// of fingers, then each finger in order.
-std::variant<PlacedObject, ObjectError> place_object(const ObjectDescription& object);
+/// of fingers, then each finger in order (the last two unless fingers are ignored).
+std::variant<PlacedObject, ObjectError> place_object(
+    const ObjectDescription& object, FingerPlacement fingers = FingerPlacement::place);
 
 /// "finger 2 (thumb)", or "finger 2" where it has no name: how sentences name a finger.
 std::string finger_label(std::size_t finger, const std::string& name);
