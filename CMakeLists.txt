@@ -135,6 +135,7 @@ if(IGLIC_BUILD_IO)
     src/io/csv_table.cc
     src/io/analysis_fields.cc
     src/io/analysis_writer.cc
+    src/io/plan_writer.cc
     src/io/explain.cc
     src/io/explain_object.cc
     src/io/grasp_reader.cc
@@ -226,6 +227,7 @@ if(IGLIC_BUILD_CLI)
     cli/chart_command.cc
     cli/chart_options.cc
     cli/analyze_command.cc
+    cli/plan_command.cc
     cli/classify_command.cc
     cli/draw_command.cc
     cli/image_output.cc

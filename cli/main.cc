@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "analyze_command.h"
+#include "plan_command.h"
 #include "angle_arguments.h"
 #include "chart_command.h"
 #include "classify_command.h"
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
         iglic::cli::add_classify_command(app),
         iglic::cli::add_plot_command(app),
         iglic::cli::add_analyze_command(app),
+        iglic::cli::add_plan_command(app),
         iglic::cli::add_chart_command(app),
         iglic::cli::add_draw_command(app),
     };

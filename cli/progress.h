@@ -57,6 +57,13 @@ class ProgressLine {
     bytes_done_ = std::move(bytes_done);
   }
 
+  /// For work whose amount is known apart from the input's bytes (plan's pairs of one
+  /// object): the percentage and the time left come from `done()` out of `total`.
+  void measure_work_with(std::function<std::uint64_t()> done, std::uint64_t total) {
+    bytes_done_ = std::move(done);
+    bytes_total_ = total;
+  }
+
   /// Where `sink` writes to a terminal (`fd`, standard output on the same screen), clears
   /// the line before each of its writes, so that the output's lines come out whole above it.
   void make_way_for(io::OutputSink& sink, int fd);

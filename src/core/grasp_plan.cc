@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cassert>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -140,6 +141,123 @@ std::optional<double> least_lifting_force(const std::array<FingerContact, 3>& fi
   return least;
 }
 
+// The distance from each cell of the map to the nearest cell of its row with another
+// outcome, along the reachable boundary, or to the end of its stretch (beyond which the
+// finger would reach the support): nearest[r * n + c] for the finger at position c with
+// the other at r. The diagonal, both fingers at one point, is passed over. A finger at c
+// that slides that far meets a different outcome there, so the distance bounds its
+// margin_arc from above: the map prunes the exact search.
+std::vector<double> nearest_change_in_rows(const LiftabilityMap& map,
+                                           const std::vector<double>& stretch_start,
+                                           const std::vector<double>& stretch_end) {
+  const std::size_t n = map.size();
+  const std::vector<SweepPosition>& p = map.positions;
+  std::vector<double> nearest(n * n, std::numeric_limits<double>::infinity());
+  for (std::size_t r = 0; r < n; ++r) {
+    const Outcome* row = &map.outcomes[r * n];
+    double* out = &nearest[r * n];
+    // Ahead: from the last cell back, each cell's nearest change is the next cell where
+    // that differs from it, else the next cell's own nearest change ahead.
+    std::optional<std::size_t> next;
+    double change_ahead = 0.0;
+    for (std::size_t c = n; c-- > 0;) {
+      if (c == r) continue;
+      if (next && p[*next].stretch != p[c].stretch) next.reset();
+      if (!next) {
+        change_ahead = stretch_end[p[c].stretch];
+      } else if (row[*next] != row[c]) {
+        change_ahead = p[*next].along;
+      }
+      out[c] = change_ahead - p[c].along;
+      next = c;
+    }
+    // Behind: the same from the first cell on.
+    std::optional<std::size_t> previous;
+    double change_behind = 0.0;
+    for (std::size_t c = 0; c < n; ++c) {
+      if (c == r) continue;
+      if (previous && p[*previous].stretch != p[c].stretch) previous.reset();
+      if (!previous) {
+        change_behind = stretch_start[p[c].stretch];
+      } else if (row[*previous] != row[c]) {
+        change_behind = p[*previous].along;
+      }
+      out[c] = std::min(out[c], p[c].along - change_behind);
+      previous = c;
+    }
+  }
+  return nearest;
+}
+
+// Ranks the candidates by margin_arc, computing it exactly only where it may rank among
+// the first `keep`: in the order of the map's bound from above (nearest_change_in_rows),
+// each candidate's exact margin, until the bound of the next falls below the keep-th
+// margin found. Unwarned candidates rank before warned ones whatever their margins, so
+// each group is searched in turn. Leaves the first `keep` in order, with their margins.
+void rank_by_margin(const LiftabilityMap& map, const BoundaryPath& path,
+                    const SupportedWeight& support, const std::vector<PlacedFinger>& fingers,
+                    std::size_t keep, std::vector<Candidate>& candidates) {
+  const std::size_t n = map.size();
+  std::vector<double> stretch_start;
+  std::vector<double> stretch_end;
+  double along = 0.0;
+  for (const ReachableStretch& stretch : path.reachable()) {
+    stretch_start.push_back(along);
+    along += stretch.end - stretch.start;
+    stretch_end.push_back(along);
+  }
+  const std::vector<double> nearest = nearest_change_in_rows(map, stretch_start, stretch_end);
+  struct Bounded {
+    double bound;
+    std::size_t index;
+  };
+  std::vector<Bounded> order;
+  order.reserve(candidates.size());
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const std::size_t i = candidates[k].positions[0];
+    const std::size_t j = candidates[k].positions[1];
+    // The finger at i slides along row j, the finger at j along row i. A little slack for
+    // the rounding of arc lengths, so that the bound never falls below the exact margin.
+    const double bound = std::min(nearest[j * n + i], nearest[i * n + j]);
+    order.push_back({bound * (1 + 1e-9) + 1e-12 * path.perimeter(), k});
+  }
+  std::sort(order.begin(), order.end(), [&](const Bounded& a, const Bounded& b) {
+    if (candidates[a.index].warned != candidates[b.index].warned) return !candidates[a.index].warned;
+    if (a.bound != b.bound) return a.bound > b.bound;
+    return candidates[a.index].positions < candidates[b.index].positions;
+  });
+  std::vector<Candidate> ranked;
+  for (const bool warned : {false, true}) {
+    // The margins found in this group, the smallest of the best `wanted` on top.
+    const std::size_t wanted = keep - std::min(keep, ranked.size());
+    std::vector<Candidate> group;
+    std::vector<double> best;  // a min-heap of the largest `wanted` margins
+    for (const Bounded& entry : order) {
+      Candidate& candidate = candidates[entry.index];
+      if (candidate.warned != warned) continue;
+      if (wanted == 0) break;
+      if (best.size() == wanted && entry.bound < best.front()) break;
+      const std::size_t i = candidate.positions[0];
+      const std::size_t j = candidate.positions[1];
+      const std::optional<ArcMargin> margin =
+          arc_margin(path, support, {&fingers[i], &fingers[j]}, map.at(i, j));
+      candidate.score = margin ? margin->distance : 0.0;
+      group.push_back(candidate);
+      best.push_back(candidate.score);
+      std::push_heap(best.begin(), best.end(), std::greater<>());
+      if (best.size() > wanted) {
+        std::pop_heap(best.begin(), best.end(), std::greater<>());
+        best.pop_back();
+      }
+    }
+    std::sort(group.begin(), group.end(), [](const Candidate& a, const Candidate& b) {
+      return ranks_before(a, b, PlanRanking::margin, 2);
+    });
+    for (std::size_t k = 0; k < group.size() && ranked.size() < keep; ++k) ranked.push_back(group[k]);
+  }
+  candidates = std::move(ranked);
+}
+
 }  // namespace
 
 bool is_wanted(Outcome outcome, WantedOutcome want) {
@@ -175,7 +293,10 @@ std::vector<SweepPosition> sweep_positions(const PlacedObject& object, const Bou
     if (where.at < inset || where.at > 1.0 - inset) {
       where = path.locate_on_edge(where.edge, std::clamp(where.at, inset, 1.0 - inset));
     }
-    positions.push_back({path.arc_length(where.edge, where.at), where, false, false});
+    const double arc = path.arc_length(where.edge, where.at);
+    double offset = arc - path.reachable()[stretch].start;
+    if (offset < 0.0) offset += path.perimeter();
+    positions.push_back({arc, before + offset, stretch, where, false, false});
   }
   // The warnings analyze would give a finger at each position, in one pass.
   PlacedObject probe = object;
@@ -238,12 +359,9 @@ GraspPlan plan_grasps(const ObjectDescription& description, const PlanRequest& r
             Candidate candidate;
             candidate.warned = warned(i) || warned(j);
             candidate.positions = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), 0};
+            // Margins are found after the sweep, for the pairs that may rank (below).
             if (request.rank == PlanRanking::force) {
               candidate.score = result.c2_star.value_or(std::numeric_limits<double>::infinity());
-            } else {
-              const std::optional<ArcMargin> margin =
-                  arc_margin(path, support, {&fingers[i], &fingers[j]}, outcome);
-              candidate.score = margin ? margin->distance : 0.0;
             }
             found[thread].push_back(candidate);
           }
@@ -304,6 +422,9 @@ GraspPlan plan_grasps(const ObjectDescription& description, const PlanRequest& r
     candidates.insert(candidates.end(), part.begin(), part.end());
   }
   plan.candidates = candidates.size();
+  if (request.fingers == 2 && request.rank == PlanRanking::margin) {
+    rank_by_margin(*plan.map, path, support, fingers, request.top + 16, candidates);
+  }
   const auto before = [&](const Candidate& a, const Candidate& b) {
     return ranks_before(a, b, request.rank, request.fingers);
   };

@@ -224,7 +224,7 @@ void ObjectJsonReader::end_record(const JsonPath& path, const JsonPosition&) {
   record_position_.append_text(place_);
   path.append_text(place_.append(": "));
   if (!polygon_) fail(place_, "missing polygon");
-  if (!fingers_) fail(place_, "missing fingers");
+  if (!fingers_ && fingers_required_) fail(place_, "missing fingers");
 }
 
 bool ObjectJsonReader::hand_over() {
@@ -257,10 +257,11 @@ void ObjectJsonReader::warn_about_unknown_key(std::string_view key, std::string_
 }
 
 ReadOutcome read_objects(LineReader& reader, ObjectInputFormat format,
-                         std::string_view source_name, ObjectVisitor& visitor) {
+                         std::string_view source_name, ObjectVisitor& visitor,
+                         FingersInInput fingers) {
   UnknownKeyWarnings warnings(
       [&visitor](std::string_view message) { visitor.on_warning(message); });
-  ObjectJsonReader objects(visitor, warnings);
+  ObjectJsonReader objects(visitor, warnings, fingers);
   if (format == ObjectInputFormat::jsonl) return read_json_lines(reader, source_name, objects);
   return read_json_records_or_record(reader, source_name, "objects", objects, warnings);
 }

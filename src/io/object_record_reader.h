@@ -17,8 +17,9 @@ namespace iglic::io {
 /// Reads objects from JSON events and hands each to an ObjectVisitor.
 class ObjectJsonReader final : public JsonRecordReader {
  public:
-  ObjectJsonReader(ObjectVisitor& visitor, UnknownKeyWarnings& warnings)
-      : visitor_(visitor), warnings_(warnings) {}
+  ObjectJsonReader(ObjectVisitor& visitor, UnknownKeyWarnings& warnings,
+                   FingersInInput fingers = FingersInInput::required)
+      : visitor_(visitor), warnings_(warnings), fingers_required_(fingers == FingersInInput::required) {}
 
   std::string_view record_name() const override { return "planar object"; }
   std::string record_shape() const override;
@@ -78,6 +79,7 @@ class ObjectJsonReader final : public JsonRecordReader {
   ObjectDescription object_{};
   bool polygon_{};
   bool fingers_{};
+  bool fingers_required_{true};
   PointInput vertex_{};
   PointInput cg_{};
   FingerInput finger_{};

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "iglic/core/angles.h"
+#include "random_polygons.h"
 
 namespace iglic {
 namespace {
@@ -142,6 +143,35 @@ TEST(GraspPlan, TriplesLiftClearAsAnalyzeSays) {
     ASSERT_TRUE(analysis.fingers && analysis.fingers->exact.can_lift_clear);
     const std::vector<double>& forces = analysis.fingers->exact.can_lift_clear->finger_forces;
     EXPECT_NEAR(*std::min_element(forces.begin(), forces.end()), grasp.score, 1e-9);
+  }
+}
+
+// The map's bound prunes the search for margins without changing the ranking: the best
+// five are the first five of the ranking of every candidate, on random objects, the U, and
+// a table that rests on two feet (two reachable stretches).
+TEST(GraspPlan, PruningKeepsTheExhaustiveRanking) {
+  std::vector<ObjectDescription> objects{
+      u_shape(), pentagon(),
+      {"table", {{{0, 0}, {1, 0}, {1, 1}, {3, 1}, {3, 0}, {4, 0}, {4, 2}, {0, 2}}}, {}, {}, {}}};
+  std::mt19937_64 random{31};
+  for (int k = 0; k < 12; ++k) {
+    const std::size_t n = std::uniform_int_distribution<std::size_t>(5, 30)(random);
+    objects.push_back({"random", test::random_resting_polygon(random, n), {}, {}, {}});
+  }
+  for (const ObjectDescription& object : objects) {
+    if (!std::holds_alternative<PlacedObject>(place_object(object, FingerPlacement::ignore))) continue;
+    PlanRequest request;
+    request.resolution = 50;
+    request.top = 5;
+    const GraspPlan pruned = plan_grasps(object, request);
+    request.top = 2000;  // every candidate's margin
+    const GraspPlan exhaustive = plan_grasps(object, request);
+    ASSERT_EQ(pruned.candidates, exhaustive.candidates);
+    ASSERT_LE(pruned.best.size(), exhaustive.best.size());
+    for (std::size_t r = 0; r < pruned.best.size(); ++r) {
+      EXPECT_EQ(pruned.best[r].positions, exhaustive.best[r].positions) << object.name << " " << r;
+      EXPECT_EQ(pruned.best[r].score, exhaustive.best[r].score);
+    }
   }
 }
 

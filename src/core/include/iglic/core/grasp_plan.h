@@ -60,6 +60,10 @@ bool is_wanted(Outcome outcome, WantedOutcome want);
 /// One position of the sweep, the same for every finger.
 struct SweepPosition {
   double arc_length{};      ///< From vertex 0, in [0, perimeter).
+  /// Along the reachable boundary: from the start of the first reachable stretch, the
+  /// stretches laid end to end, so that two positions of one stretch are |along| apart.
+  double along{};
+  std::size_t stretch{};     ///< The reachable stretch it lies on.
   BoundaryLocation where{};  ///< Edge, at, point and the edge's inward normal.
   bool in_concavity{};       ///< A contact here would be warned about (Fig. 12) ...
   bool near_vertex{};        ///< ... or (Fig. 11).

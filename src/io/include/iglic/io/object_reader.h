@@ -51,10 +51,15 @@ class ObjectVisitor {
   }
 };
 
+/// Whether an object must list its fingers (analyze, draw) or may leave them out (plan,
+/// which places its own).
+enum class FingersInInput { required, optional };
+
 /// Reads every object from `reader` in `format`, handing them to `visitor` in input order.
 /// `source_name` names the input in messages (a path, or `<stdin>`).
 ReadOutcome read_objects(LineReader& reader, ObjectInputFormat format,
-                         std::string_view source_name, ObjectVisitor& visitor);
+                         std::string_view source_name, ObjectVisitor& visitor,
+                         FingersInInput fingers = FingersInInput::required);
 
 /// Reads the objects of JSON Lines a block at a time (iglic/io/line_blocks.h), each block
 /// apart from the rest of the input, so that blocks can be read on several threads, one
