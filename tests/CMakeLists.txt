@@ -83,6 +83,7 @@ iglic_add_test(render_tests
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/render)
 iglic_add_test(cli_tests
   SOURCES cli/analyze_command_test.cc
+          cli/plan_command_test.cc
           cli/analyze_threads_test.cc
           cli/classify_threads_test.cc
           cli/bad_input_corpus_test.cc
