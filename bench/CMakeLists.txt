@@ -11,3 +11,8 @@ target_link_libraries(iglic_object_benchmarks PRIVATE iglic_io benchmark::benchm
 # scripts/time-classify.sh to show how close iglic comes to it.
 add_executable(iglic_classify_limit classify_limit.cc)
 target_link_libraries(iglic_classify_limit PRIVATE iglic_core iglic_warnings)
+
+# Margins and plans (bench/planning_benchmark.cc).
+add_executable(iglic_planning_benchmarks planning_benchmark.cc)
+target_link_libraries(iglic_planning_benchmarks PRIVATE iglic_core benchmark::benchmark_main
+                      iglic_warnings)
