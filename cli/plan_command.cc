@@ -117,11 +117,6 @@ int run_plan(const PlanOptions& options) {
                 "lift an object clear only on the knife edge where both contacts break at once");
     return kUsageError;
   }
-  if (options.fingers == 3 && options.rank == "force" ) {
-    print_error("--rank force ranks two-finger grasps by c2*; three fingers are ranked by "
-                "their least finger force");
-    return kUsageError;
-  }
   const std::size_t largest = options.fingers == 3 ? kMaxTripleResolution : kMaxPlanResolution;
   const std::size_t smallest = options.fingers == 3 ? 3 : kMinPlanResolution;
   if (request.resolution < smallest || request.resolution > largest) {
@@ -213,8 +208,9 @@ Subcommand add_plan_command(CLI::App& app) {
       ->check(whole_number_from(1, 1'000'000))
       ->type_name("K");
   command.add_option("--rank", options->rank,
-                     "margin: by margin_arc, largest first, grasps with a contact warning last "
-                     "(default); force: by c2*, smallest first")
+                     "margin: by margin_arc, largest first, grasps with a contact warning last; "
+                     "three fingers by their least force, largest first (default). force: by "
+                     "c2*, smallest first; three fingers by their total force")
       ->check(one_of({"margin", "force"}))
       ->type_name("BY");
   command.add_option("--input-format", options->input_format,

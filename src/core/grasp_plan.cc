@@ -33,13 +33,14 @@ struct Candidate {
   std::array<std::uint32_t, 3> positions{};
 };
 
-// Best first: for margins the warned after the unwarned, then the larger margin; for
-// forces the smaller c2* (two fingers) or the larger least force (three); ties by position,
+// Best first: for margins the warned after the unwarned, then the larger margin (three
+// fingers: the larger least finger force); for forces the smaller c2* (three fingers: the
+// smaller total finger force); ties by position,
 // so that the order is the same however the work was split.
-bool ranks_before(const Candidate& a, const Candidate& b, PlanRanking rank, std::size_t fingers) {
+bool ranks_before(const Candidate& a, const Candidate& b, PlanRanking rank) {
   if (rank == PlanRanking::margin && a.warned != b.warned) return !a.warned;
   if (a.score != b.score) {
-    const bool larger_first = rank == PlanRanking::margin || fingers == 3;
+    const bool larger_first = rank == PlanRanking::margin;
     return larger_first ? a.score > b.score : a.score < b.score;
   }
   return a.positions < b.positions;
@@ -106,10 +107,15 @@ ObjectDescription with_fingers(const ObjectDescription& description,
   return object;
 }
 
-// The least finger force of three fingers holding the object alone (c3 = c4 = 0): the
-// three equations of (1) about G, where the weight has no moment, fix the forces. Empty
-// where W is singular or some force is not positive.
-std::optional<double> least_lifting_force(const std::array<FingerContact, 3>& fingers,
+// The forces of three fingers holding the object alone (c3 = c4 = 0): the three
+// equations of (1) about G, where the weight has no moment, fix them. Their least and
+// their sum; empty where W is singular or some force is not positive.
+struct LiftingForces {
+  double least{};
+  double total{};
+};
+
+std::optional<LiftingForces> lifting_forces(const std::array<FingerContact, 3>& fingers,
                                           PlanarPoint cg) {
   // Columns (n_x, n_y, (p - G) x n); right-hand side the weight's reaction (0, 1, 0).
   double w[3][3];
@@ -129,16 +135,18 @@ std::optional<double> least_lifting_force(const std::array<FingerContact, 3>& fi
   };
   const double det = det3(w);
   if (std::abs(det) <= kBoundaryTolerance * std::max(1.0, scale)) return std::nullopt;
-  double least = std::numeric_limits<double>::infinity();
+  LiftingForces forces{std::numeric_limits<double>::infinity(), 0.0};
   for (std::size_t k = 0; k < 3; ++k) {
     double m[3][3];
     for (std::size_t r = 0; r < 3; ++r) {
       for (std::size_t c = 0; c < 3; ++c) m[r][c] = c == k ? (r == 1 ? 1.0 : 0.0) : w[r][c];
     }
-    least = std::min(least, det3(m) / det);
+    const double force = det3(m) / det;
+    forces.least = std::min(forces.least, force);
+    forces.total += force;
   }
-  if (!(least > kBoundaryTolerance)) return std::nullopt;
-  return least;
+  if (!(forces.least > kBoundaryTolerance)) return std::nullopt;
+  return forces;
 }
 
 // The distance from each cell of the map to the nearest cell of its row with another
@@ -251,7 +259,7 @@ void rank_by_margin(const LiftabilityMap& map, const BoundaryPath& path,
       }
     }
     std::sort(group.begin(), group.end(), [](const Candidate& a, const Candidate& b) {
-      return ranks_before(a, b, PlanRanking::margin, 2);
+      return ranks_before(a, b, PlanRanking::margin);
     });
     for (std::size_t k = 0; k < group.size() && ranked.size() < keep; ++k) ranked.push_back(group[k]);
   }
@@ -400,11 +408,11 @@ GraspPlan plan_grasps(const ObjectDescription& description, const PlanRequest& r
         [&](std::size_t thread, std::size_t k) {
           for (std::size_t j = 0; j < k; ++j) {
             for (std::size_t i = 0; i < j; ++i) {
-              const std::optional<double> least = least_lifting_force(
+              const std::optional<LiftingForces> forces = lifting_forces(
                   {contacts[i], contacts[j], contacts[k]}, support.centre_of_gravity);
-              if (!least) continue;
+              if (!forces) continue;
               Candidate candidate;
-              candidate.score = *least;
+              candidate.score = request.rank == PlanRanking::force ? forces->total : forces->least;
               candidate.warned = warned(i) || warned(j) || warned(k);
               candidate.positions = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j),
                                      static_cast<std::uint32_t>(k)};
@@ -426,7 +434,7 @@ GraspPlan plan_grasps(const ObjectDescription& description, const PlanRequest& r
     rank_by_margin(*plan.map, path, support, fingers, request.top + 16, candidates);
   }
   const auto before = [&](const Candidate& a, const Candidate& b) {
-    return ranks_before(a, b, request.rank, request.fingers);
+    return ranks_before(a, b, request.rank);
   };
   // The best first; a few more than asked, for any that analyze would not confirm.
   const std::size_t keep = std::min(candidates.size(), request.top + 16);

@@ -1,5 +1,6 @@
 #include "iglic/io/plan_writer.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@ struct GraspValues {
   std::optional<double> c1_star{};
   std::vector<double> forces{};  ///< Three fingers: the forces that lift it clear.
   std::optional<double> least_force{};
+  std::optional<double> total_force{};
   std::vector<std::string> warnings{};
 };
 
@@ -47,7 +49,14 @@ GraspValues values_of(const PlannedGrasp& grasp) {
     }
   } else if (analysis.fingers && analysis.fingers->exact.can_lift_clear) {
     values.forces = analysis.fingers->exact.can_lift_clear->finger_forces;
-    values.least_force = grasp.score;
+    double least = values.forces.front();
+    double total = 0.0;
+    for (const double force : values.forces) {
+      least = std::min(least, force);
+      total += force;
+    }
+    values.least_force = least;
+    values.total_force = total;
   }
   for (const ContactWarning& warning : analysis.warnings) values.warnings.push_back(describe(warning));
   return values;
@@ -127,6 +136,8 @@ std::string plan_json(std::string_view name, const PlanRequest& request, const G
     } else {
       out += ",\"least_force\":";
       append_optional(out, v.least_force, "null");
+      out += ",\"total_force\":";
+      append_optional(out, v.total_force, "null");
       out += ",\"forces\":[";
       for (std::size_t k = 0; k < v.forces.size(); ++k) {
         if (k > 0) out += ',';
@@ -212,7 +223,7 @@ class CsvPlanWriter final : public PlanWriter {
     if (request_.fingers == 2) {
       out += ",outcome,margin_angle,margin_ratio,margin_arc,margin_arc_finger,c2_star,c1_star";
     } else {
-      out += ",least_force,forces";
+      out += ",least_force,total_force,forces";
     }
     out += ",warnings";
     if (error_column_) out += ",error";
@@ -251,6 +262,8 @@ class CsvPlanWriter final : public PlanWriter {
         out += ',';
         append_optional(out, v.least_force, "");
         out += ',';
+        append_optional(out, v.total_force, "");
+        out += ',';
         std::string forces;
         for (std::size_t k = 0; k < v.forces.size(); ++k) {
           if (k > 0) forces += ';';
@@ -269,7 +282,7 @@ class CsvPlanWriter final : public PlanWriter {
     std::string& out = sink_.buffer();
     if (error.name) append_csv_text(out, *error.name);
     // name, rank, five per finger, then the grasp's fields and the warnings: all empty.
-    const std::size_t empty = 1 + 5 * request_.fingers + (request_.fingers == 2 ? 7 : 2) + 1;
+    const std::size_t empty = 1 + 5 * request_.fingers + (request_.fingers == 2 ? 7 : 3) + 1;
     out.append(empty, ',');
     if (error_column_) {
       out += ',';
@@ -304,7 +317,9 @@ class TextPlanWriter final : public PlanWriter {
         .append(request_.fingers == 2 ? " pairs), " : " triples), ");
     out.append(std::to_string(plan.candidates)).append(" of them wanted; ");
     if (request_.fingers == 3) {
-      out += "ranked by the least finger force, largest first.\n";
+      out += request_.rank == PlanRanking::force
+                 ? "ranked by the total finger force, smallest first.\n"
+                 : "ranked by the least finger force, largest first.\n";
     } else if (request_.rank == PlanRanking::force) {
       out += "ranked by c2*, smallest first.\n";
     } else {

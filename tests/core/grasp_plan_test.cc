@@ -138,6 +138,13 @@ TEST(GraspPlan, TriplesLiftClearAsAnalyzeSays) {
   EXPECT_EQ(plan.combinations, 24U * 23 * 22 / 6);
   EXPECT_GT(plan.best[0].score, plan.best[4].score);
   EXPECT_TRUE(plan_grasps(pentagon(), request).best.empty());
+  // --rank force: the least total force first; here the two chamfers hold it with
+  // sqrt(2) mg between them, their normals at 45 degrees.
+  request.rank = PlanRanking::force;
+  const GraspPlan light = plan_grasps(chamfered(), request);
+  ASSERT_GE(light.best.size(), 2U);
+  EXPECT_LE(light.best[0].score, light.best[1].score);
+  EXPECT_NEAR(light.best[0].score, std::sqrt(2.0), 1e-12);
   for (const PlannedGrasp& grasp : plan.best) {
     const ObjectAnalysis analysis = analyzed(chamfered(), plan, grasp.positions);
     ASSERT_TRUE(analysis.fingers && analysis.fingers->exact.can_lift_clear);

@@ -35,8 +35,11 @@ enum class WantedOutcome {
 
 /// How the grasps with the wanted outcome are ranked.
 enum class PlanRanking {
-  margin,  ///< margin_arc, largest first; grasps with a contact warning after all others.
-  force,   ///< c2*, smallest first (three fingers: the least finger force, largest first).
+  /// margin_arc, largest first, grasps with a contact warning after all others; three
+  /// fingers: how far every finger force stays above zero (the least), largest first.
+  margin,
+  /// c2*, smallest first; three fingers: the total finger force, smallest first.
+  force,
 };
 
 /// The fewest and most positions per finger, and the defaults for two and three fingers.
@@ -88,8 +91,8 @@ struct LiftabilityMap {
 struct PlannedGrasp {
   std::vector<std::size_t> positions{};  ///< Indices in the sweep's positions, one per finger.
   ObjectAnalysis analysis{};             ///< analyze_object of the object with these fingers.
-  /// The ranking's figure: margin_arc (two fingers, --rank margin), c2* (--rank force), or
-  /// the least finger force (three fingers), in the units of those fields.
+  /// The ranking's figure: margin_arc or c2* (two fingers), the least or the total finger
+  /// force (three), in the units of those fields.
   double score{};
   bool warned{};  ///< Some finger is in a concavity or near a vertex.
 };
