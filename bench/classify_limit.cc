@@ -1,8 +1,8 @@
 // The floor under `iglic classify --input - --format csv`: the least a program can do to
 // write the same bytes for the same rows. It reads plain CSV rows psi1,psi2,ratio,tg_ratio
 // (numbers only, as scripts/random-grasps.sh writes them: no names, quotes, angle syntax
-// or errors), classifies them with the core's closed forms and writes classify's CSV, in
-// chunks of the input on N threads. Nothing is checked, nothing is said about bad input:
+// or errors), classifies them with the core's closed forms, finds their margins, and
+// writes classify's CSV, in chunks of the input on N threads. Nothing is checked, nothing is said about bad input:
 // it is a yardstick for iglic's own reading, checking and writing, not a tool.
 //
 // Usage: iglic_classify_limit [--threads N] [--to-chars] [FILE] > results.csv
@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "iglic/core/chart_margins.h"
 #include "iglic/core/liftability.h"
 #include "iglic/core/number_format.h"
 
@@ -75,6 +76,10 @@ void classify_rows(std::string_view text, std::string& out) {
     append(out, result.c2_star);
     out += ',';
     append(out, result.c1_star);
+    out += ',';
+    if (const auto margin = iglic::angle_margin(grasp, result)) append(out, margin->radius);
+    out += ',';
+    if (const auto margin = iglic::ratio_margin(grasp, result)) append(out, margin->change);
     out += '\n';
   }
 }
@@ -143,7 +148,9 @@ int main(int argc, char** argv) {
       }
       if (!header_done && !chunk.empty()) {
         chunk.erase(0, chunk.find('\n') + 1);  // the input's header
-        write_all("name,psi1,psi2,ratio,tg_ratio,outcome,n21,n23,n24,c2_star,c1_star\n");
+        write_all(
+            "name,psi1,psi2,ratio,tg_ratio,outcome,n21,n23,n24,c2_star,c1_star,margin_angle,"
+            "margin_ratio\n");
         header_done = true;
       }
       ++filled;
