@@ -109,6 +109,7 @@ iglic_add_layer(core
   src/core/object.cc
   src/core/outcome.cc
   src/core/polygon.cc
+  src/core/position_errors.cc
   src/core/simple_polygon.cc
   src/core/two_finger_grasp.cc
   src/core/wrench.cc

@@ -34,6 +34,7 @@ iglic_add_test(core_tests
           core/object_analysis_test.cc
           core/object_test.cc
           core/polygon_test.cc
+          core/position_errors_test.cc
           core/two_finger_grasp_test.cc
           core/wrench_test.cc
   LINKS iglic_core iglic_core_guard)
