@@ -148,6 +148,7 @@ if(IGLIC_BUILD_IO)
     src/io/object_sniffing.cc
     src/io/record_fields.cc
     src/io/result_writer.cc
+    src/io/robustness_writer.cc
     src/io/streams.cc
     src/io/text_quote.cc
   )
@@ -236,6 +237,7 @@ if(IGLIC_BUILD_CLI)
     cli/plot_command.cc
     cli/progress.cc
     cli/progress_text.cc
+    cli/robust_command.cc
   )
   target_include_directories(iglic PRIVATE cli)
   target_compile_definitions(iglic PRIVATE IGLIC_VERSION="${PROJECT_VERSION}")

@@ -19,6 +19,7 @@
 #include "parse_errors.h"
 #include "plot_command.h"
 #include "progress.h"
+#include "robust_command.h"
 #include "subcommand.h"
 
 int main(int argc, char** argv) {
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
         iglic::cli::add_classify_command(app),
         iglic::cli::add_plot_command(app),
         iglic::cli::add_analyze_command(app),
+        iglic::cli::add_robust_command(app),
         iglic::cli::add_chart_command(app),
         iglic::cli::add_draw_command(app),
     };
