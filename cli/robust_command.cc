@@ -331,7 +331,8 @@ Subcommand add_robust_command(CLI::App& app) {
       "  iglic robust samples/objects-block.json --sigma-pos 0.1 --sigma-angle 0 --sigma-cg 0 "
       "--samples 1000000 --seed 7 --format csv -o robustness.csv\n"
       "\n" + std::string(kExitStatusHelp));
-  return {&command, [options] { return run_robust(*options); }, {}};
+  return {&command, [options] { return run_robust(*options); },
+          {"--sigma-pos", "--sigma-angle", "--sigma-cg"}};
 }
 
 }  // namespace iglic::cli

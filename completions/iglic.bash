@@ -16,7 +16,7 @@
 # shellcheck disable=SC2046 # the lists of extensions are split into words on purpose
 
 # The subcommands, in the order iglic --help lists them.
-_iglic_subcommands="classify plot analyze chart draw"
+_iglic_subcommands="classify plot analyze robust chart draw"
 
 # Prints SUBCOMMAND's options, as its --help lists them.
 _iglic_options() {
@@ -31,6 +31,9 @@ _iglic_options() {
     analyze)
       echo "-h --help --input-format -f --format -o --output --vertex-margin --keep-going" \
            "--threads --no-header -q --quiet" ;;
+    robust)
+      echo "-h --help --sigma-pos --sigma-angle --sigma-cg --samples --seed --input-format" \
+           "-f --format -o --output --keep-going --threads -q --quiet" ;;
     chart) echo "-h --help --ratio $images --title --ratios --degrees --shade" ;;
     draw)
       echo "-h --help --input-format --object --title --no-chart --vertex-margin $images" ;;
@@ -51,8 +54,9 @@ _iglic_is_flag() {
 _iglic_option_values() {
   case $1:$2 in
     classify:--input-format | plot:--input-format) echo "csv jsonl json" ;;
-    analyze:--input-format | draw:--input-format) echo "json jsonl" ;;
-    classify:-f | classify:--format | analyze:-f | analyze:--format) echo "text csv jsonl json" ;;
+    analyze:--input-format | robust:--input-format | draw:--input-format) echo "json jsonl" ;;
+    classify:-f | classify:--format | analyze:-f | analyze:--format | robust:-f | robust:--format)
+      echo "text csv jsonl json" ;;
     plot:-f | plot:--format | chart:-f | chart:--format | draw:-f | draw:--format)
       echo "png svg pdf" ;;
   esac
@@ -63,7 +67,7 @@ _iglic_option_values() {
 _iglic_input_extensions() {
   case $1 in
     classify | plot) echo "csv json jsonl ndjson" ;;
-    analyze | draw) echo "json jsonl ndjson" ;;
+    analyze | robust | draw) echo "json jsonl ndjson" ;;
   esac
 }
 
@@ -72,7 +76,7 @@ _iglic_input_extensions() {
 _iglic_output_extensions() {
   case $2 in
     "") case $1 in
-          classify | analyze) echo "csv json jsonl ndjson txt" ;;
+          classify | analyze | robust) echo "csv json jsonl ndjson txt" ;;
           *) echo "png svg pdf" ;;
         esac ;;
     jsonl) echo "jsonl ndjson" ;;
@@ -285,7 +289,7 @@ _iglic_complete() {
     _iglic_words "$(_iglic_options "$subcommand")"
     return
   fi
-  # The operand: plot, analyze and draw read one file; classify and chart take none.
+  # The operand: plot, analyze, robust and draw read one file; classify and chart take none.
   if [ -n "$(_iglic_input_extensions "$subcommand")" ] && [ "$subcommand" != classify ] &&
      [ "$operands" -eq 0 ]; then
     if [ -n "$input_format" ]; then

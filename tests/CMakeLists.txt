@@ -90,6 +90,7 @@ iglic_add_test(cli_tests
           cli/output_safety_test.cc
           cli/progress_test.cc
           cli/progress_text_test.cc
+          cli/robust_command_test.cc
           ${PROJECT_SOURCE_DIR}/cli/progress_text.cc
   # nlohmann-json reads analyze's output back, independently of iglic's own readers.
   LINKS iglic_io iglic_test_support nlohmann_json::nlohmann_json)
