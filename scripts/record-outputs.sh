@@ -8,7 +8,7 @@
 # paper's figures and the bare chart in PNG, SVG and PDF; the grid's output read back; and,
 # after all of those so that their runs keep their numbers, the objects: the sample
 # analysed in every format and plotted, and the object corpus (tests/bad_inputs/objects/);
-# last, the sample objects' grasp diagrams.
+# then the sample objects' grasp diagrams; last, robust on the sample objects.
 #
 # Usage: scripts/record-outputs.sh IGLIC_BINARY OUTPUT_DIRECTORY
 # Used by scripts/check-build-determinism.sh and by the golden test (tests/golden/).
@@ -111,3 +111,15 @@ run draw samples/objects.json --object paper-example-17 -o @IMAGE.png --width 40
 run draw samples/objects.json --object u-shape-concavity --no-chart -o @IMAGE.png
 run draw samples/objects.json -o @IMAGE.png
 run draw tests/bad_inputs/objects/zero-length-edge.json -o @IMAGE.png
+
+# Position errors, last so that the runs before keep their numbers: the sample objects in
+# every format (the three-finger object refused with --keep-going), without errors, and
+# a bad object; every build must give the same samples for the same seed.
+for format in jsonl json csv text; do
+  run robust samples/objects.json --sigma-pos 0.05 --sigma-angle 0.02 --sigma-cg 0.05 \
+    --samples 20000 --seed 7 --keep-going --format "$format"
+done
+run robust samples/objects-block.json --sigma-pos 0 --sigma-angle 0 --sigma-cg 0 --samples 1000 \
+  --format text
+run robust tests/bad_inputs/objects/mixed.jsonl --sigma-pos 0.01 --sigma-angle 0.01 \
+  --sigma-cg 0.01 --samples 1000

@@ -35,12 +35,12 @@ void expect_messages(const std::vector<MessageCase>& cases) {
 TEST(ParseErrors, NameWhatWasNotUnderstoodBeforeASubcommand) {
   expect_messages({
       {{"foo"}, 1,
-       "iglic: unknown subcommand \"foo\" (classify, plot, analyze, chart or draw); see iglic "
+       "iglic: unknown subcommand \"foo\" (classify, plot, analyze, robust, chart or draw); see iglic "
        "--help\n"},
       {{"-V"}, 1, "iglic: unknown option \"-V\"; see iglic --help\n"},
       {{"--bogus", "classify"}, 1, "iglic: unknown option \"--bogus\"; see iglic --help\n"},
       {{}, 1,
-       "iglic: a subcommand is required: classify, plot, analyze, chart or draw; see iglic "
+       "iglic: a subcommand is required: classify, plot, analyze, robust, chart or draw; see iglic "
        "--help\n"},
   });
 }
