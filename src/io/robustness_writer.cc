@@ -202,8 +202,15 @@ class JsonDocumentWriter : public RobustnessWriter {
   bool first_{true};
 };
 
-// A share as a percentage for people: four significant digits.
-std::string percent(double share) { return rounded_number(100.0 * share, 4) + "%"; }
+// A share as a percentage for people: four significant digits, more where four would
+// round a share short of 1 up to 100% (99.996% of 100,000 samples).
+std::string percent(double share) {
+  std::string text = rounded_number(100.0 * share, 4);
+  for (int digits = 5; share < 1.0 && text == "100" && digits <= 17; ++digits) {
+    text = rounded_number(100.0 * share, digits);
+  }
+  return text + "%";
+}
 
 std::string sentences(const RobustnessRecord& record) {
   const RobustnessEstimate& estimate = record.estimate;
