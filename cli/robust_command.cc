@@ -70,6 +70,7 @@ SampleTally tally_in_blocks(const PositionErrorSampler& sampler, std::uint64_t s
       if (block >= block_count) return;
       const std::uint64_t first = block * kSamplesPerBlock;
       const std::uint64_t count = std::min(kSamplesPerBlock, samples - first);
+      tallies[block].lifting_c2_star.reserve(count);  // one allocation, not a dozen
       tally_samples(sampler, first, count, tallies[block]);
       const std::uint64_t all_done = done.fetch_add(count) + count;
       if (reports) samples_done(all_done);
@@ -84,10 +85,13 @@ SampleTally tally_in_blocks(const PositionErrorSampler& sampler, std::uint64_t s
   for (std::thread& thread : helper_threads) thread.join();
   samples_done(done.load());
 
-  SampleTally total = std::move(tallies.front());
-  for (std::size_t i = 1; i < tallies.size(); ++i) {
-    total.append(tallies[i]);
-    tallies[i] = {};
+  std::size_t lifting = 0;
+  for (const SampleTally& tally : tallies) lifting += tally.lifting_c2_star.size();
+  SampleTally total;
+  total.lifting_c2_star.reserve(lifting);  // joined without moving what is joined already
+  for (SampleTally& tally : tallies) {
+    total.append(tally);
+    tally = {};
   }
   return total;
 }

@@ -22,7 +22,8 @@
 // whatever the sigmas. So a sample's result depends on (K, j, i) alone, not on which
 // thread computes it or in which order, and the standard library's distributions, whose
 // algorithms are implementation-defined, are not used. (The transform uses std::log,
-// std::sqrt, std::cos and std::sin; glibc's are correctly rounded, so builds agree.)
+// std::sqrt, std::cos and std::sin, and the chart's closed forms use the C library's
+// trigonometry as everywhere in iglic: builds against the same C library agree.)
 //
 // Estimates: the share of each outcome among all samples, with the Wilson score interval
 // at 95% (z = 1.959963984540054, the 0.975 quantile of the standard normal); and c2*, the
