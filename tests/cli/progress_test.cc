@@ -287,6 +287,34 @@ TEST(ProgressLine, DumbTerminalIsClearedWithSpaces) {
       << run.terminal.substr(run.terminal.size() > 100 ? run.terminal.size() - 100 : 0);
 }
 
+// robust counts samples, not objects: their rate, and the share of the input by the
+// samples done of its object, and the time left; cleared at the end; the output is the
+// same as without a terminal. With --quiet, or standard error not a terminal, nothing.
+TEST(ProgressLine, RobustShowsSamplesPercentageAndTimeLeft) {
+  const std::vector<std::string> arguments{
+      "robust", "samples/objects-block.json", "--sigma-pos", "0.05", "--sigma-angle", "0.02",
+      "--sigma-cg", "0.05", "--samples", "1000000", "--format", "jsonl"};
+  const TerminalRun run = run_on_terminal(arguments, {"/dev/null"}, kAtOnce);
+  EXPECT_EQ(run.exit_status, 0);
+  EXPECT_TRUE(std::regex_search(
+      run.terminal, std::regex("\riglic robust: [0-9,]+ samples, [0-9.]+( [kM])? samples/s, "
+                               "[0-9]+%, <?[0-9]+ s left\033\\[K")))
+      << run.terminal.substr(0, 400);
+  EXPECT_EQ(left_on_the_last_line(run.terminal), "");
+  setenv("IGLIC_PROGRESS_DELAY_MS", "0", 1);
+  setenv("IGLIC_PROGRESS_INTERVAL_MS", "0", 1);
+  const ProcessResult plain = run_iglic(arguments);
+  unsetenv("IGLIC_PROGRESS_DELAY_MS");
+  unsetenv("IGLIC_PROGRESS_INTERVAL_MS");
+  EXPECT_EQ(run.standard_output, plain.standard_output);
+  EXPECT_EQ(plain.standard_error, "");
+  std::vector<std::string> quiet = arguments;
+  quiet.push_back("--quiet");
+  const TerminalRun quiet_run = run_on_terminal(quiet, {"/dev/null"}, kAtOnce);
+  EXPECT_EQ(quiet_run.terminal, "");
+  EXPECT_EQ(quiet_run.standard_output, plain.standard_output);
+}
+
 // A run that ends within the second shows nothing at all, plot's drawing included.
 TEST(ProgressLine, AShortRunShowsNothing) {
   const TerminalRun run = run_on_terminal({"classify", "--input", "samples/paper-grasps.csv"},
