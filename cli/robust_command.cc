@@ -156,6 +156,7 @@ class SamplingVisitor : public io::ObjectVisitor {
         });
     io::RobustnessRecord record;
     record.name = object.name;
+    record.number = object_index + 1;
     record.seed = options_.seed;
     record.model = model;
     record.nominal_outcome = sampler.nominal_outcome();

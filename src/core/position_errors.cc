@@ -166,14 +166,23 @@ ProportionInterval wilson_interval(std::uint64_t successes, std::uint64_t trials
   return {low, high};
 }
 
-std::optional<double> nearest_rank_percentile(std::vector<double>& values, double percentile) {
-  assert(percentile >= 0.0 && percentile <= 100.0);
-  if (values.empty()) return std::nullopt;
-  const double n = static_cast<double>(values.size());
+namespace {
+
+// The 0-based position of the p-th percentile's value among n > 0 sorted values.
+std::size_t nearest_rank_position(std::size_t n, double percentile) {
+  assert(percentile >= 0.0 && percentile <= 100.0 && n > 0);
   // p n is exact (n < 2^53); where it is not a multiple of 100 the quotient is at least
   // 0.01 from an integer, far beyond its rounding, so the ceiling is the exact rank.
-  const auto rank = static_cast<std::size_t>(std::ceil(percentile * n / 100.0));
-  const std::size_t k = rank == 0 ? 0 : std::min(rank, values.size()) - 1;
+  const auto rank =
+      static_cast<std::size_t>(std::ceil(percentile * static_cast<double>(n) / 100.0));
+  return rank == 0 ? 0 : std::min(rank, n) - 1;
+}
+
+}  // namespace
+
+std::optional<double> nearest_rank_percentile(std::vector<double>& values, double percentile) {
+  if (values.empty()) return std::nullopt;
+  const std::size_t k = nearest_rank_position(values.size(), percentile);
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
   return values[k];
 }
@@ -188,9 +197,21 @@ RobustnessEstimate estimate_robustness(SampleTally& tally) {
     share.share = static_cast<double>(share.count) / static_cast<double>(estimate.samples);
     share.interval = wilson_interval(share.count, estimate.samples);
   }
-  estimate.c2_star_p5 = nearest_rank_percentile(tally.lifting_c2_star, 5.0);
-  estimate.c2_star_p50 = nearest_rank_percentile(tally.lifting_c2_star, 50.0);
-  estimate.c2_star_p95 = nearest_rank_percentile(tally.lifting_c2_star, 95.0);
+  std::vector<double>& values = tally.lifting_c2_star;
+  if (values.empty()) return estimate;
+  // The median first; it leaves the smaller values before it and the larger after, so the
+  // 5th and 95th percentiles are selected from one half each: two passes over the values
+  // rather than three, on the one thread that joins the blocks.
+  const auto at = [&values](std::size_t k) { return values.begin() + static_cast<std::ptrdiff_t>(k); };
+  const std::size_t k50 = nearest_rank_position(values.size(), 50.0);
+  const std::size_t k5 = nearest_rank_position(values.size(), 5.0);
+  const std::size_t k95 = nearest_rank_position(values.size(), 95.0);
+  std::nth_element(at(0), at(k50), values.end());
+  if (k5 < k50) std::nth_element(at(0), at(k5), at(k50));
+  if (k95 > k50) std::nth_element(at(k50 + 1), at(k95), values.end());
+  estimate.c2_star_p5 = values[k5];
+  estimate.c2_star_p50 = values[k50];
+  estimate.c2_star_p95 = values[k95];
   return estimate;
 }
 

@@ -216,7 +216,8 @@ std::string sentences(const RobustnessRecord& record) {
   const RobustnessEstimate& estimate = record.estimate;
   const PositionErrorModel& model = record.model;
   std::string text;
-  text.append(record.name.empty() ? std::string("The object") : std::string(record.name))
+  text.append(record.name.empty() ? "object " + std::to_string(record.number)
+                                   : std::string(record.name))
       .append(": ")
       .append(grouped(estimate.samples))
       .append(estimate.samples == 1 ? " sample" : " samples")

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -211,6 +212,24 @@ TEST(PositionErrors, EstimateSharesAndPercentiles) {
   ASSERT_TRUE(estimate.c2_star_p5 && estimate.c2_star_p50 && estimate.c2_star_p95);
   EXPECT_LE(*estimate.c2_star_p5, *estimate.c2_star_p50);
   EXPECT_LE(*estimate.c2_star_p50, *estimate.c2_star_p95);
+  // The percentiles are the sorted values' entries at their nearest ranks.
+  std::vector<double> sorted = tally_of(sampler, 20000).lifting_c2_star;
+  std::sort(sorted.begin(), sorted.end());
+  const auto at_rank = [&sorted](double p) {
+    return sorted[static_cast<std::size_t>(std::ceil(p * static_cast<double>(sorted.size()) / 100)) - 1];
+  };
+  EXPECT_EQ(*estimate.c2_star_p5, at_rank(5));
+  EXPECT_EQ(*estimate.c2_star_p50, at_rank(50));
+  EXPECT_EQ(*estimate.c2_star_p95, at_rank(95));
+}
+
+// No lifting sample, no percentiles: the block with its fingers level jams, and without
+// errors every sample does.
+TEST(PositionErrors, NoLiftingSampleLeavesThePercentilesEmpty) {
+  SampleTally tally = tally_of(PositionErrorSampler(block_with_fingers_at(1.0, 1.0), {}, 1, 0), 100);
+  const RobustnessEstimate estimate = estimate_robustness(tally);
+  EXPECT_EQ(estimate.outcomes[sample_outcome_index(SampleOutcome::jam)].count, 100U);
+  EXPECT_FALSE(estimate.c2_star_p5 || estimate.c2_star_p50 || estimate.c2_star_p95);
 }
 
 }  // namespace

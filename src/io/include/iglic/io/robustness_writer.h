@@ -25,6 +25,9 @@ namespace iglic::io {
 /// One object's estimate with what it was made from.
 struct RobustnessRecord {
   std::string_view name{};
+  /// The object's number among the input's records, from 1: how text names an object
+  /// without a name ("object 3").
+  std::uint64_t number{};
   std::uint64_t seed{};
   PositionErrorModel model{};
   Outcome nominal_outcome{Outcome::slide};
