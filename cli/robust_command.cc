@@ -1,7 +1,6 @@
 #include "robust_command.h"
 
 #include <atomic>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -10,6 +9,7 @@
 #include <string>
 #include <string_view>
 #include <thread>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -70,8 +70,12 @@ SampleTally tally_in_blocks(const PositionErrorSampler& sampler, std::uint64_t s
       if (block >= block_count) return;
       const std::uint64_t first = block * kSamplesPerBlock;
       const std::uint64_t count = std::min(kSamplesPerBlock, samples - first);
-      tallies[block].lifting_c2_star.reserve(count);  // one allocation, not a dozen
-      tally_samples(sampler, first, count, tallies[block]);
+      // Tallied apart and moved in: neighbouring blocks' counts share cache lines, which
+      // two threads counting into them at once would pass back and forth every sample.
+      SampleTally tally;
+      tally.lifting_c2_star.reserve(count);  // one allocation, not a dozen
+      tally_samples(sampler, first, count, tally);
+      tallies[block] = std::move(tally);
       const std::uint64_t all_done = done.fetch_add(count) + count;
       if (reports) samples_done(all_done);
     }
