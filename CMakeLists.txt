@@ -112,6 +112,7 @@ iglic_add_layer(core
   src/core/object.cc
   src/core/outcome.cc
   src/core/polygon.cc
+  src/core/position_errors.cc
   src/core/simple_polygon.cc
   src/core/two_finger_grasp.cc
   src/core/wrench.cc
@@ -151,6 +152,7 @@ if(IGLIC_BUILD_IO)
     src/io/object_sniffing.cc
     src/io/record_fields.cc
     src/io/result_writer.cc
+    src/io/robustness_writer.cc
     src/io/streams.cc
     src/io/text_quote.cc
   )
@@ -240,6 +242,7 @@ if(IGLIC_BUILD_CLI)
     cli/plot_command.cc
     cli/progress.cc
     cli/progress_text.cc
+    cli/robust_command.cc
   )
   target_include_directories(iglic PRIVATE cli)
   target_compile_definitions(iglic PRIVATE IGLIC_VERSION="${PROJECT_VERSION}")

@@ -37,6 +37,7 @@ iglic_add_test(core_tests
           core/object_analysis_test.cc
           core/object_test.cc
           core/polygon_test.cc
+          core/position_errors_test.cc
           core/two_finger_grasp_test.cc
           core/wrench_test.cc
   LINKS iglic_core iglic_core_guard)
@@ -93,6 +94,7 @@ iglic_add_test(cli_tests
           cli/output_safety_test.cc
           cli/progress_test.cc
           cli/progress_text_test.cc
+          cli/robust_command_test.cc
           ${PROJECT_SOURCE_DIR}/cli/progress_text.cc
   # nlohmann-json reads analyze's output back, independently of iglic's own readers.
   LINKS iglic_io iglic_test_support nlohmann_json::nlohmann_json)
