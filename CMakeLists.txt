@@ -167,6 +167,7 @@ if(IGLIC_BUILD_RENDER)
   # What each picture shows, as plain data: the chart's curves, labels, markers and notes.
   iglic_add_layer(figure
     src/figure/chart_figure.cc
+    src/figure/liftability_map_figure.cc
     src/figure/object_diagram.cc
     src/figure/object_diagram_geometry.cc
     src/figure/object_diagram_layout.cc
@@ -182,6 +183,8 @@ if(IGLIC_BUILD_RENDER)
     src/render/chart_renderer.cc
     src/render/crowd_raster.cc
     src/render/font_faces.cc
+    src/render/liftability_map_painter.cc
+    src/render/liftability_map_renderer.cc
     src/render/diagram_symbols.cc
     src/render/object_diagram_drawing.cc
     src/render/object_diagram_labels.cc

@@ -44,6 +44,7 @@ iglic_add_test(core_tests
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 iglic_add_test(figure_tests
   SOURCES figure/chart_figure_test.cc
+          figure/liftability_map_figure_test.cc
           figure/object_diagram_mirror_test.cc
           figure/object_diagram_test.cc
   LINKS iglic_figure iglic_figure_guard)
@@ -74,6 +75,7 @@ iglic_add_test(render_tests
           render/chart_layout_test.cc
           render/chart_renderer_test.cc
           render/font_faces_test.cc
+          render/liftability_map_renderer_test.cc
           render/object_diagram_renderer_test.cc
           render/style_test.cc
           render/surface_test.cc

@@ -72,6 +72,7 @@ PageLayout ObjectDiagramPainter::draw() {
   cairo_save(cairo_);
   canvas_.clip_to(area_);
   draw_object();
+  if (overlay_ != nullptr && *overlay_) (*overlay_)(canvas_, layout_);
   draw_motion();
   draw_forces();
   draw_markers();
@@ -317,12 +318,12 @@ void ObjectDiagramPainter::draw_panel() {
 
 PageLayout paint_object_diagram(Canvas& canvas, const figure::ObjectDiagram& diagram,
                                 const PageOptions& page, std::vector<PlacedDiagramLabel>* placed,
-                                DiagramKeyReport* key) {
+                                DiagramKeyReport* key, const ObjectOverlay& overlay) {
   const double enlarge = std::max(1.0, std::min(page.width / kNominalDiagramWidth,
                                                 page.height / kNominalDiagramHeight));
   const std::size_t first = placed ? placed->size() : 0;
   PageLayout layout = paint_scaled(canvas, page, enlarge, [&](const PageOptions& drawn) {
-    return ObjectDiagramPainter(canvas, diagram, drawn, placed, key).draw();
+    return ObjectDiagramPainter(canvas, diagram, drawn, placed, key, &overlay).draw();
   });
   if (placed) {
     const auto enlarged = [&](const Box& box) {

@@ -8,6 +8,7 @@
 // by dashes, contacts by fill, outcomes by shape.
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ struct DiagramKeyReport {
   bool chart_shown{false};
 };
 
+/// Drawn over the object and under everything placed on it (the motion, the forces, the
+/// markers and the labels), in the diagram's page units, with the layout that maps the
+/// object's plane onto them: for a figure that shows more on the object, such as the
+/// liftability map's coloured boundary.
+using ObjectOverlay = std::function<void(Canvas& canvas, const PageLayout& layout)>;
+
 /// Draws `diagram` on `canvas` across a page of `page.width` by `page.height`. The layout's
 /// frame is where the object is drawn, its window the part of the object's plane the frame
 /// shows (diagram.window widened to the frame's shape, so that x and y have one scale),
@@ -45,6 +52,7 @@ struct DiagramKeyReport {
 PageLayout paint_object_diagram(Canvas& canvas, const figure::ObjectDiagram& diagram,
                                 const PageOptions& page,
                                 std::vector<PlacedDiagramLabel>* placed = nullptr,
-                                DiagramKeyReport* key = nullptr);
+                                DiagramKeyReport* key = nullptr,
+                                const ObjectOverlay& overlay = {});
 
 }  // namespace iglic::render

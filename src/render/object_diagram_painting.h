@@ -32,13 +32,14 @@ class ObjectDiagramPainter {
  public:
   ObjectDiagramPainter(Canvas& canvas, const figure::ObjectDiagram& diagram,
                        const PageOptions& page, std::vector<PlacedDiagramLabel>* placed,
-                       DiagramKeyReport* key = nullptr)
+                       DiagramKeyReport* key = nullptr, const ObjectOverlay* overlay = nullptr)
       : canvas_(canvas),
         cairo_(canvas.cairo()),
         diagram_(diagram),
         page_(page),
         placed_(placed),
-        key_report_(key) {
+        key_report_(key),
+        overlay_(overlay) {
     lay_out_page();
   }
 
@@ -135,6 +136,7 @@ class ObjectDiagramPainter {
   std::vector<PagePoint> outline_;  // the object's, on the page
   std::vector<PlacedDiagramLabel>* placed_;
   DiagramKeyReport* key_report_;
+  const ObjectOverlay* overlay_;  // drawn right after the object, where given
 };
 
 }  // namespace iglic::render

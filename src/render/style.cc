@@ -30,6 +30,10 @@ Rgb outcome_line_colour(Outcome outcome) {
   return outcome == Outcome::jam ? hex(0x009E73) : outcome_colour(outcome);
 }
 
+Rgb map_cell_colour(Outcome outcome) {
+  return outcome == Outcome::slide ? kMapSlide : outcome_colour(outcome);
+}
+
 Shape outcome_shape(Outcome outcome) {
   switch (outcome) {
     case Outcome::jam: return Shape::square;

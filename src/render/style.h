@@ -91,6 +91,17 @@ static_assert(std::is_permutation(kLegendOrder.begin(), kLegendOrder.end(),
                                   kAllOutcomes.begin(), kAllOutcomes.end()),
               "the legend lists every outcome exactly once");
 
+/// Slide on the liftability map: a pale grey rather than black. On the chart slide is a few
+/// crosses; on the map it is most of the grid, the ground the regions that lift or jam
+/// stand on, and in black it would bury them, the vertex lines and the markers. It is
+/// lighter than jam, the lightest outcome's colour, by at least kMapSlideLightnessStep, so
+/// that the two stay apart in greyscale.
+inline constexpr Rgb kMapSlide = hex(0xF4F4F4);
+inline constexpr double kMapSlideLightnessStep = 15;
+/// A cell's colour on the liftability map (and its boundary's band): outcome_colour, but
+/// kMapSlide for slide.
+Rgb map_cell_colour(Outcome outcome);
+
 // ---- text -------------------------------------------------------------------------------
 /// The one typeface, drawn as glyph outlines into SVG and PDF.
 inline constexpr const char* kFont = "DejaVu Sans";
