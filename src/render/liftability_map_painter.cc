@@ -53,6 +53,9 @@ constexpr double kBoundaryBand = 5;
 constexpr double kVertexLineHalo = 1.8;
 constexpr double kVertexLineCore = 0.6;
 constexpr std::array<double, 2> kVertexLineDashes{3.0, 2.0};
+constexpr double kStretchJoinLine = 1.2;
+// The key's sample of the object's banded boundary.
+constexpr double kBandSample = 16;
 
 std::uint32_t argb_of(const Rgb& colour) {
   const auto channel = [](double c) {
@@ -185,6 +188,28 @@ class MapPainter {
         Box box = canvas_.show_text(text, x + sample + 5, baseline, 0.0, kText);
         box.x0 = x;
         layout_.labels.push_back(box);
+        x = box.x1 + kKeyItemGap;
+      }
+    }
+    // The band along the object's boundary, where the object is drawn: a neutral sample,
+    // since it takes every outcome's colour.
+    if (with_object_ && !figure_.boundary.empty()) {
+      const std::string text = "object's edge: the best outcome from there";
+      if (room_for(kBandSample + 5 + canvas_.text_width(text))) {
+        cairo_move_to(cairo_, x, middle - 0.5);
+        cairo_line_to(cairo_, x + kBandSample, middle - 0.5);
+        canvas_.set_colour(kQuietText);
+        cairo_set_line_width(cairo_, kBoundaryBand);
+        cairo_stroke(cairo_);
+        cairo_move_to(cairo_, x, middle + 0.5 * kBoundaryBand + 0.5);
+        cairo_line_to(cairo_, x + kBandSample, middle + 0.5 * kBoundaryBand + 0.5);
+        canvas_.set_colour(kObjectOutline);
+        cairo_set_line_width(cairo_, kObjectOutlineWidth);
+        cairo_stroke(cairo_);
+        canvas_.use_font(kLegendFont);
+        Box box = canvas_.show_text(text, x + kBandSample + 5, baseline, 0.0, kText);
+        box.x0 = x;
+        layout_.labels.push_back(box);
       }
     }
   }
@@ -230,16 +255,17 @@ class MapPainter {
     cairo_restore(cairo_);
   }
 
-  // A dashed line, light under dark, that shows on every outcome's colour.
-  void trace_vertex_line(PagePoint a, PagePoint b) {
+  // A dashed line, light under dark, that shows on every outcome's colour; solid and
+  // heavier where the axis jumps from one reachable stretch to the next.
+  void trace_vertex_line(PagePoint a, PagePoint b, bool stretch_join = false) {
     cairo_move_to(cairo_, a.x, a.y);
     cairo_line_to(cairo_, b.x, b.y);
     canvas_.set_colour(kWhite, 0.7);
-    cairo_set_line_width(cairo_, kVertexLineHalo);
+    cairo_set_line_width(cairo_, kVertexLineHalo + (stretch_join ? 1.0 : 0.0));
     cairo_stroke_preserve(cairo_);
-    canvas_.set_dashes(kVertexLineDashes);
+    if (!stretch_join) canvas_.set_dashes(kVertexLineDashes);
     canvas_.set_colour(kText, 0.8);
-    cairo_set_line_width(cairo_, kVertexLineCore);
+    cairo_set_line_width(cairo_, stretch_join ? kStretchJoinLine : kVertexLineCore);
     cairo_stroke(cairo_);
     canvas_.set_dashes({});
   }
@@ -249,8 +275,8 @@ class MapPainter {
     for (const figure::MapVertexMark& mark : figure_.vertices) {
       // The grid's edges are the frame already.
       if (mark.at <= 0 || mark.at >= n()) continue;
-      trace_vertex_line({x_of(mark.at), f.y0}, {x_of(mark.at), f.y1});
-      trace_vertex_line({f.x0, y_of(mark.at)}, {f.x1, y_of(mark.at)});
+      trace_vertex_line({x_of(mark.at), f.y0}, {x_of(mark.at), f.y1}, mark.on_support);
+      trace_vertex_line({f.x0, y_of(mark.at)}, {f.x1, y_of(mark.at)}, mark.on_support);
     }
   }
 
@@ -471,23 +497,28 @@ class MapPainter {
     layout_.labels.push_back(box);
   }
 
-  // With no grasp to draw, the object on its support with its banded boundary, and why.
+  // With no grasp to draw, the object on its support with its banded boundary, laid out as
+  // the grasp diagram lays out its object (at the top, one scale, x and y), and why, under
+  // it where the diagram has its caption.
   void draw_object_alone(const PageOptions& panel) {
+    constexpr double kTitleRoom = 24;
+    constexpr double kPadding = 26;
+    constexpr double kCaptionLine = 17;
     canvas_.use_font(kCaptionFont, true);
     const std::vector<std::string> lines =
         canvas_.wrapped(figure_.object_note, panel.width - 2 * kMargin);
-    const double caption = 17.0 * static_cast<double>(lines.size()) + 8;
+    const double caption = kCaptionLine * static_cast<double>(lines.size()) + 8;
     const figure::DiagramBounds& w = figure_.object_window;
-    const Box room{kMargin, kMargin, panel.width - kMargin, panel.height - kMargin - caption};
-    const double scale = std::max(1e-9, std::min((room.x1 - room.x0) / (w.x_max - w.x_min),
-                                                 (room.y1 - room.y0) / (w.y_max - w.y_min)));
+    const Box room{kMargin + kPadding, kMargin + kTitleRoom + kPadding,
+                   panel.width - kMargin - kPadding, panel.height - kMargin - caption - kPadding};
+    const double scale =
+        std::max(1e-9, std::min((room.x1 - room.x0) / (w.x_max - w.x_min),
+                                (room.y1 - room.y0) / (w.y_max - w.y_min)));
     const double half_width = 0.5 * (room.x1 - room.x0) / scale;
-    const double half_height = 0.5 * (room.y1 - room.y0) / scale;
     const double cx = 0.5 * (w.x_min + w.x_max);
-    const double cy = 0.5 * (w.y_min + w.y_max);
     PageLayout object;
-    object.frame = room;
-    object.window = {cx - half_width, cy - half_height, cx + half_width, cy + half_height};
+    object.frame = {room.x0, room.y0, room.x1, room.y0 + (w.y_max - w.y_min) * scale};
+    object.window = {cx - half_width, w.y_min, cx + half_width, w.y_max};
     std::vector<PagePoint> outline;
     for (const PlanarPoint& v : figure_.polygon.vertices) {
       outline.push_back({object.x_of(v.x), object.y_of(v.y)});
@@ -495,21 +526,33 @@ class MapPainter {
     canvas_.trace_polygon(outline);
     canvas_.set_colour(kObjectFill);
     cairo_fill(cairo_);
+    // The support as the diagram draws it: a line with hatching below, across the window.
     const double y = object.y_of(figure_.support_height);
+    const double x0 = object.x_of(w.x_min);
+    const double x1 = object.x_of(w.x_max);
+    canvas_.set_colour(kSupportHatch);
+    cairo_set_line_width(cairo_, kSupportHatchWidth);
+    for (double x = x0 + kSupportHatchDepth; x <= x1; x += kSupportHatchStep) {
+      cairo_move_to(cairo_, x, y);
+      cairo_line_to(cairo_, x - kSupportHatchDepth, y + kSupportHatchDepth);
+    }
+    cairo_stroke(cairo_);
     canvas_.set_colour(kObjectOutline);
     cairo_set_line_width(cairo_, kSupportLineWidth);
-    cairo_move_to(cairo_, object.x_of(w.x_min), y);
-    cairo_line_to(cairo_, object.x_of(w.x_max), y);
-    cairo_stroke(cairo_);
-    canvas_.trace_polygon(outline);
-    cairo_set_line_width(cairo_, kObjectOutlineWidth);
+    cairo_move_to(cairo_, x0, y);
+    cairo_line_to(cairo_, x1, y);
     cairo_stroke(cairo_);
     draw_boundary(canvas_, object);
+    canvas_.trace_polygon(outline);
+    canvas_.set_colour(kObjectOutline);
+    cairo_set_line_width(cairo_, kObjectOutlineWidth);
+    cairo_set_line_join(cairo_, CAIRO_LINE_JOIN_ROUND);
+    cairo_stroke(cairo_);
     canvas_.use_font(kCaptionFont, true);
-    double baseline = room.y1 + 17;
+    double baseline = object.frame.y1 + kPadding + kCaptionLine;
     for (const std::string& line : lines) {
       canvas_.show_text(line, kMargin, baseline, 0.0, kText);
-      baseline += 17;
+      baseline += kCaptionLine;
     }
   }
 
