@@ -241,5 +241,44 @@ TEST(RenderLiftabilityMap, SmallAndLargePagesKeepTheGridOnThePage) {
   }
 }
 
+// The object panel bands the reachable boundary in the best outcome from each point: the
+// U's boundary is break3 from most of it, and drawn with its pieces it has far more of
+// break3's colour in the panel than drawn without them.
+TEST(RenderLiftabilityMap, ObjectPanelBandsTheBoundary) {
+  const PlannedFigure map = u_shape_map();
+  ASSERT_TRUE(map.figure.best_grasp.has_value());
+  std::size_t break3_positions = 0;
+  for (const Outcome outcome : map.plan.map->best_from) break3_positions += outcome == Outcome::break3;
+  ASSERT_GT(break3_positions, 30U);
+  const std::uint32_t blue = rgb_of(outcome_colour(Outcome::break3));
+  const auto blue_in_panel = [&](const figure::LiftabilityMapFigure& figure) {
+    const RenderedImage image = render_liftability_map_image(figure, map_page());
+    const Box& panel = image.layout.labels.back();  // the object panel, drawn last
+    EXPECT_GT(panel.x0, image.layout.frame.x1);
+    std::size_t count = 0;
+    for (int y = static_cast<int>(panel.y0); y < static_cast<int>(panel.y1); ++y) {
+      for (int x = static_cast<int>(panel.x0); x < static_cast<int>(panel.x1); ++x) {
+        count += pixel(image, x, y) == blue;
+      }
+    }
+    return count;
+  };
+  figure::LiftabilityMapFigure unbanded = map.figure;
+  unbanded.boundary.clear();
+  // Three edges of height 1.5 to 3 banded 5 pixels wide, at some 60 pixels a length unit.
+  EXPECT_GT(blue_in_panel(map.figure), blue_in_panel(unbanded) + 1000);
+}
+
+// The map's slide stays apart from jam, the lightest outcome, and from the page in
+// greyscale, so that the grid reads in print.
+TEST(RenderLiftabilityMap, SlideIsLighterThanEveryOutcomeInGreyscale) {
+  for (const Outcome outcome : kAllOutcomes) {
+    if (outcome == Outcome::slide) continue;
+    EXPECT_GE(lightness(kMapSlide) - lightness(map_cell_colour(outcome)), kMapSlideLightnessStep)
+        << outcome_name(outcome);
+  }
+  EXPECT_LT(lightness(kMapSlide), lightness(kWhite));
+}
+
 }  // namespace
 }  // namespace iglic::render
