@@ -16,6 +16,8 @@ namespace {
 constexpr double kAboutTicks = 5;
 // Digits of an axis number: enough for any round step, few enough to hide rounding noise.
 constexpr int kTickDigits = 6;
+// Digits of the best grasp's arc lengths in its diagram's title, as the diagram's labels.
+constexpr int kGraspDigits = 3;
 // Two vertex marks closer than this (cells) are one place of the axis: where one reachable
 // stretch ends and the next begins.
 constexpr double kSamePlace = 1e-9;
@@ -167,6 +169,15 @@ std::string_view wanted_words(WantedOutcome want) {
   return "lift";
 }
 
+// The grasp's sweep positions as finger 1 and finger 2 in the chart's roles (region S, then
+// S'), as the grasp diagram and analyze name them; in the plan's order where the fingers
+// do not oppose.
+std::pair<std::size_t, std::size_t> in_chart_roles(const PlannedGrasp& grasp) {
+  const TwoFingerGrasp* chart = chart_grasp(grasp.analysis);
+  if (chart != nullptr && chart->finger_1 == 1) return {grasp.positions[1], grasp.positions[0]};
+  return {grasp.positions[0], grasp.positions[1]};
+}
+
 DiagramBounds window_around(const PlacedObject& object) {
   DiagramBounds bounds{object.polygon.vertices.front().x, object.polygon.vertices.front().y,
                        object.polygon.vertices.front().x, object.polygon.vertices.front().y};
@@ -235,7 +246,8 @@ LiftabilityMapFigure liftability_map_figure(const PlacedObject& object, const Gr
   for (std::size_t rank = 0; rank < plan.best.size(); ++rank) {
     const PlannedGrasp& grasp = plan.best[rank];
     if (grasp.positions.size() != 2) continue;
-    figure.grasps.push_back({rank + 1, grasp.positions[0], grasp.positions[1], grasp.warned});
+    const auto [first, second] = in_chart_roles(grasp);
+    figure.grasps.push_back({rank + 1, first, second, grasp.warned});
   }
 
   figure.polygon = object.polygon;
@@ -252,7 +264,14 @@ LiftabilityMapFigure liftability_map_figure(const PlacedObject& object, const Gr
   if (!plan.best.empty() && plan.best.front().analysis.two_fingers) {
     const ObjectAnalysis& analysis = plan.best.front().analysis;
     ObjectDiagramOptions diagram_options;
-    diagram_options.title = "Grasp 1, the best";
+    // Where the fingers are, as the map's axes read: the panel's grasp is marker 1.
+    const PlannedGrasp& best = plan.best.front();
+    const auto [first, second] = in_chart_roles(best);
+    diagram_options.title =
+        std::string("Grasp 1: finger 1 at ")
+            .append(rounded_number(plan.positions[first].arc_length, kGraspDigits))
+            .append(", finger 2 at ")
+            .append(rounded_number(plan.positions[second].arc_length, kGraspDigits));
     diagram_options.chart_panel = false;
     figure.best_grasp = object_diagram(analysis.object, GraspAnalysis{*analysis.two_fingers},
                                        analysis.warnings, diagram_options);

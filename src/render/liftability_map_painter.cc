@@ -396,7 +396,7 @@ class MapPainter {
     std::vector<bool> placed(figure_.grasps.size(), false);
     for (std::size_t k = 0; k < figure_.grasps.size(); ++k) {
       const std::string text = std::to_string(figure_.grasps[k].rank);
-      // Up and to the right first: away from the diagonal the markers lie above.
+      // Up and to the right first, then turning either way: beside the ring, never on it.
       const std::vector<Label> candidates =
           canvas_.labels_around(text, centres[k].x, centres[k].y, 0.25 * M_PI, 3, kText);
       placed[k] = placement.place_first_free(candidates);

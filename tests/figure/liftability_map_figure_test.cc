@@ -15,6 +15,7 @@
 
 #include "iglic/core/boundary_path.h"
 #include "iglic/core/grasp_plan.h"
+#include "iglic/core/number_format.h"
 
 namespace iglic::figure {
 namespace {
@@ -134,7 +135,8 @@ TEST(LiftabilityMapFigure, AxisPositionsAreTheSweepsCells) {
 }
 
 // The best grasps are marked 1, 2, ... in the plan's order, at the positions it gives its
-// fingers: finger 1 across, finger 2 up, which puts them above the diagonal.
+// fingers: the one the chart calls finger 1 (as the grasp diagram names it) across,
+// finger 2 up.
 TEST(LiftabilityMapFigure, GraspsAreMarkedInRankOrder) {
   const GraspPlan plan = plan_of(u_shape());
   const LiftabilityMapFigure figure =
@@ -144,9 +146,10 @@ TEST(LiftabilityMapFigure, GraspsAreMarkedInRankOrder) {
   for (std::size_t k = 0; k < plan.best.size(); ++k) {
     const MapGraspMarker& marker = figure.grasps[k];
     EXPECT_EQ(marker.rank, k + 1);
-    EXPECT_EQ(marker.column, plan.best[k].positions[0]);
-    EXPECT_EQ(marker.row, plan.best[k].positions[1]);
-    EXPECT_LT(marker.column, marker.row);
+    const TwoFingerGrasp* chart = chart_grasp(plan.best[k].analysis);
+    ASSERT_NE(chart, nullptr);
+    EXPECT_EQ(marker.column, plan.best[k].positions[chart->finger_1]);
+    EXPECT_EQ(marker.row, plan.best[k].positions[chart->finger_2]);
     EXPECT_EQ(marker.warned, plan.best[k].warned);
     EXPECT_TRUE(is_wanted(figure.at(marker.column, marker.row), WantedOutcome::lift));
   }
@@ -201,6 +204,14 @@ TEST(LiftabilityMapFigure, ObjectPanelShowsTheBestGraspOrSaysThereIsNone) {
   EXPECT_FALSE(lifting.best_grasp->chart.has_value());
   EXPECT_EQ(lifting.best_grasp->fingers.size(), 2U);
   EXPECT_TRUE(lifting.object_note.empty());
+  // Titled with where its fingers are along the map's axes: marker 1's column and row.
+  const GraspPlan lifting_plan = plan_of(u_shape());
+  const MapGraspMarker& first = lifting.grasps.front();
+  EXPECT_EQ(lifting.best_grasp->title,
+            std::string("Grasp 1: finger 1 at ")
+                .append(rounded_number(lifting_plan.positions[first.column].arc_length, 3))
+                .append(", finger 2 at ")
+                .append(rounded_number(lifting_plan.positions[first.row].arc_length, 3)));
 
   // Both support contacts at once is not in the U's map at this resolution.
   const GraspPlan plan = plan_of(u_shape(), WantedOutcome::lift_clear);

@@ -51,7 +51,7 @@ struct MapVertexMark {
 /// One of the plan's best grasps, marked on the grid at the centre of its cell.
 struct MapGraspMarker {
   std::size_t rank{};    ///< 1 for the best.
-  std::size_t column{};  ///< Finger 1's position in the sweep: the cell across.
+  std::size_t column{};  ///< Finger 1's position in the sweep (its chart role): the cell across.
   std::size_t row{};     ///< Finger 2's: the cell up.
   bool warned{};         ///< A finger is in a concavity or near a vertex.
 };
@@ -86,15 +86,17 @@ struct LiftabilityMapFigure {
   /// The arc length numbered along both axes, and the vertices marked on both.
   std::vector<MapAxisTick> ticks{};
   std::vector<MapVertexMark> vertices{};
-  /// The plan's best grasps, best first, where the plan lists them: finger 1 at the
-  /// earlier position, so every marker lies above the diagonal. The mirror cell below it
-  /// has the same outcome with the fingers swapped.
+  /// The plan's best grasps, best first, each with the finger the chart calls finger 1
+  /// (region S, as the grasp diagram and analyze name it) across and finger 2 up, so that
+  /// a marker may lie on either side of the diagonal. The mirror cell has the same
+  /// outcome with the fingers' roles swapped.
   std::vector<MapGraspMarker> grasps{};
   /// The outcomes on the map, in kAllOutcomes order, with none absent listed.
   std::vector<MapOutcomeCount> present{};
 
   /// The object panel: the best grasp drawn as the grasp diagram draws it (without its
-  /// chart panel), where the plan found one.
+  /// chart panel), where the plan found one, titled with its fingers' arc lengths
+  /// ("Grasp 1: finger 1 at 15.3, finger 2 at 5.93").
   std::optional<ObjectDiagram> best_grasp{};
   /// The object alone, for a drawing layer to draw where there is no best grasp: its
   /// polygon as it rests, the support's height, and a window around both (length units).
