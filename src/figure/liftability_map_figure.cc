@@ -264,14 +264,16 @@ LiftabilityMapFigure liftability_map_figure(const PlacedObject& object, const Gr
   if (!plan.best.empty() && plan.best.front().analysis.two_fingers) {
     const ObjectAnalysis& analysis = plan.best.front().analysis;
     ObjectDiagramOptions diagram_options;
-    // Where the fingers are, as the map's axes read: the panel's grasp is marker 1.
+    // Where the fingers are as a point of the map, finger 1 across and finger 2 up: the
+    // panel's grasp is marker 1.
     const PlannedGrasp& best = plan.best.front();
     const auto [first, second] = in_chart_roles(best);
     diagram_options.title =
-        std::string("Grasp 1: finger 1 at ")
+        std::string("Grasp 1 at (")
             .append(rounded_number(plan.positions[first].arc_length, kGraspDigits))
-            .append(", finger 2 at ")
-            .append(rounded_number(plan.positions[second].arc_length, kGraspDigits));
+            .append(", ")
+            .append(rounded_number(plan.positions[second].arc_length, kGraspDigits))
+            .append(")");
     diagram_options.chart_panel = false;
     figure.best_grasp = object_diagram(analysis.object, GraspAnalysis{*analysis.two_fingers},
                                        analysis.warnings, diagram_options);

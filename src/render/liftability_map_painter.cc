@@ -32,8 +32,10 @@ constexpr double kVertexRoom = 16;
 constexpr double kLeftRoom = 60;
 constexpr double kBottomRoom = 42;
 constexpr double kPanelGap = 14;
-// The object panel keeps at least this much width, or is left out.
+// The object panel keeps at least this much width beside a grid at least this large, or
+// is left out.
 constexpr double kNarrowestObjectPanel = 220;
+constexpr double kSmallestGridBesideObject = 160;
 // The grid's side snaps down to a whole number of pixels per cell where that loses no more
 // than this share of it, so that every cell is as wide as every other.
 constexpr double kMostSnapLoss = 0.25;
@@ -117,13 +119,11 @@ class MapPainter {
     right_room_ = kTickLength + 4 + widest + 4;
     const double tall = page_.height - kMargin - kBottomRoom - grid_top;
     const double around = kMargin + kLeftRoom + right_room_ + kPanelGap;
-    // The grid square takes the page's height where the object keeps its room beside it.
-    double side = tall;
-    with_object_ = page_.width - around - side - kMargin >= kNarrowestObjectPanel;
-    if (!with_object_) {
-      side = std::min(tall, page_.width - around + kPanelGap - kMargin);
-      with_object_ = false;
-    }
+    // The grid square takes the page's height, less where the object needs the width
+    // beside it; where that would leave the grid too small, the object is left out.
+    double side = std::min(tall, page_.width - around - kMargin - kNarrowestObjectPanel);
+    with_object_ = side >= kSmallestGridBesideObject;
+    if (!with_object_) side = std::min(tall, page_.width - around + kPanelGap - kMargin);
     side = std::max(kSmallestGrid, side);
     // Whole pixels per cell where that costs little.
     const double per_cell = std::floor(side * page_.scale / n()) / page_.scale;

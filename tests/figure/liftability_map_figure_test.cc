@@ -208,10 +208,11 @@ TEST(LiftabilityMapFigure, ObjectPanelShowsTheBestGraspOrSaysThereIsNone) {
   const GraspPlan lifting_plan = plan_of(u_shape());
   const MapGraspMarker& first = lifting.grasps.front();
   EXPECT_EQ(lifting.best_grasp->title,
-            std::string("Grasp 1: finger 1 at ")
+            std::string("Grasp 1 at (")
                 .append(rounded_number(lifting_plan.positions[first.column].arc_length, 3))
-                .append(", finger 2 at ")
-                .append(rounded_number(lifting_plan.positions[first.row].arc_length, 3)));
+                .append(", ")
+                .append(rounded_number(lifting_plan.positions[first.row].arc_length, 3))
+                .append(")"));
 
   // Both support contacts at once is not in the U's map at this resolution.
   const GraspPlan plan = plan_of(u_shape(), WantedOutcome::lift_clear);

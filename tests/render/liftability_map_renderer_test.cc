@@ -269,6 +269,28 @@ TEST(RenderLiftabilityMap, ObjectPanelBandsTheBoundary) {
   EXPECT_GT(blue_in_panel(map.figure), blue_in_panel(unbanded) + 1000);
 }
 
+// The object is drawn beside the grid on the default page of every figure, 800 by 600, as
+// on the map's own; on the smallest page the grid keeps the room and the object is left out.
+TEST(RenderLiftabilityMap, ObjectIsBesideTheGridWhereItHasRoom) {
+  const PlannedFigure map = u_shape_map();
+  const std::uint32_t fill = rgb_of(kObjectFill);
+  const auto object_pixels = [&](const PageOptions& page) {
+    const RenderedImage image = render_liftability_map_image(map.figure, page);
+    std::size_t count = 0;
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = static_cast<int>(image.layout.frame.x1) + 1; x < image.width; ++x) {
+        count += pixel(image, x, y) == fill;
+      }
+    }
+    return count;
+  };
+  // The U's fill takes some 15,000 pixels on the map's page and 5,000 on 800 by 600; on the
+  // smallest page a few of the grid's antialiased edges may have the fill's grey.
+  EXPECT_GT(object_pixels(map_page()), 10000U);
+  EXPECT_GT(object_pixels(map_page(800, 600)), 3000U);
+  EXPECT_LT(object_pixels(map_page(kSmallestPage, kSmallestPage)), 50U);
+}
+
 // The map's slide stays apart from jam, the lightest outcome, and from the page in
 // greyscale, so that the grid reads in print.
 TEST(RenderLiftabilityMap, SlideIsLighterThanEveryOutcomeInGreyscale) {

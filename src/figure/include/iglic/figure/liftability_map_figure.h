@@ -95,8 +95,8 @@ struct LiftabilityMapFigure {
   std::vector<MapOutcomeCount> present{};
 
   /// The object panel: the best grasp drawn as the grasp diagram draws it (without its
-  /// chart panel), where the plan found one, titled with its fingers' arc lengths
-  /// ("Grasp 1: finger 1 at 15.3, finger 2 at 5.93").
+  /// chart panel), where the plan found one, titled with its fingers' arc lengths as a
+  /// point of the map, finger 1's first ("Grasp 1 at (5.98, 16)").
   std::optional<ObjectDiagram> best_grasp{};
   /// The object alone, for a drawing layer to draw where there is no best grasp: its
   /// polygon as it rests, the support's height, and a window around both (length units).
