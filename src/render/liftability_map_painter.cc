@@ -50,6 +50,9 @@ constexpr double kTickLength = 4;
 constexpr double kVertexFont = 10;
 constexpr double kRankFont = 11;
 constexpr double kGraspMarkerRadius = 4.2;
+// A rank's box farther than this beyond its ring gets a leader line, this wide.
+constexpr double kLeaderFrom = 6;
+constexpr double kLeaderWidth = 0.8;
 constexpr double kBoundaryBand = 5;
 // The vertex lines across the grid: a light halo and a dark core, seen on every colour.
 constexpr double kVertexLineHalo = 1.8;
@@ -393,20 +396,37 @@ class MapPainter {
     }
     LabelPlacement placement(grown(layout_.frame, -1), rings);
     canvas_.use_font(kRankFont, true);
-    std::vector<bool> placed(figure_.grasps.size(), false);
+    std::vector<std::size_t> owner;  // the grasp of each label placed
     for (std::size_t k = 0; k < figure_.grasps.size(); ++k) {
       const std::string text = std::to_string(figure_.grasps[k].rank);
       // Up and to the right first, then turning either way: beside the ring, never on it.
       const std::vector<Label> candidates =
           canvas_.labels_around(text, centres[k].x, centres[k].y, 0.25 * M_PI, 3, kText);
-      placed[k] = placement.place_first_free(candidates);
-      if (!placed[k]) placement.place_first_clear_of_labels(candidates);
+      if (placement.place_first_free(candidates) ||
+          placement.place_first_clear_of_labels(candidates)) {
+        owner.push_back(k);
+      }
     }
     // Rings from the last to the best, so that the best lies on top.
     for (std::size_t k = figure_.grasps.size(); k-- > 0;) {
       draw_grasp_marker(centres[k]);
       layout_.markers.push_back(rings[k]);
     }
+    // A rank pushed out past the first ring of places is tied to its ring by a leader.
+    canvas_.set_colour(kText);
+    cairo_set_line_width(cairo_, kLeaderWidth);
+    for (std::size_t l = 0; l < placement.labels().size(); ++l) {
+      const Box& box = placement.labels()[l].box;
+      const PagePoint centre = centres[owner[l]];
+      if (distance_to_box(centre, box) <= kGraspMarkerRadius + kLeaderFrom) continue;
+      const PagePoint middle{0.5 * (box.x0 + box.x1), 0.5 * (box.y0 + box.y1)};
+      const double length = std::hypot(middle.x - centre.x, middle.y - centre.y);
+      const double start = (kGraspMarkerRadius + 1) / length;
+      cairo_move_to(cairo_, centre.x + start * (middle.x - centre.x),
+                    centre.y + start * (middle.y - centre.y));
+      cairo_line_to(cairo_, middle.x, middle.y);
+    }
+    cairo_stroke(cairo_);
     for (const Label& label : placement.labels()) {
       const Box back = grown(label.box, -0.5);
       canvas_.add_rectangle(back);

@@ -91,7 +91,7 @@ struct LiftabilityMapFigure {
   /// a marker may lie on either side of the diagonal. The mirror cell has the same
   /// outcome with the fingers' roles swapped.
   std::vector<MapGraspMarker> grasps{};
-  /// The outcomes on the map, in kAllOutcomes order, with none absent listed.
+  /// The outcomes on the map, in kAllOutcomes order; an outcome no pair has is not listed.
   std::vector<MapOutcomeCount> present{};
 
   /// The object panel: the best grasp drawn as the grasp diagram draws it (without its
