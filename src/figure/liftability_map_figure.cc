@@ -109,7 +109,8 @@ std::vector<MapAxisTick> axis_ticks(const BoundaryPath& path, std::size_t cells)
       const double shift = pieces[p].second;
       for (double m = std::ceil((a - shift) / step - 1e-9); m * step <= b - shift + 1e-9 * step;
            m += 1.0) {
-        const double value = m * step;
+        // + 0.0 turns the -0 that ceil gives just below 0 into 0, written "0" not "-0".
+        const double value = m * step + 0.0;
         MapAxisTick tick;
         tick.at = std::clamp((before + (value + shift - stretch.start)) * per_length, 0.0,
                              static_cast<double>(cells));

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -118,6 +119,27 @@ TEST(LiftabilityMapFigure, TicksNumberTheArcLengthFromVertexZero) {
     EXPECT_NEAR(tick.at, (tick.arc_length - 4) / 13 * 60, kAxisTolerance);
     EXPECT_NEAR(*map_axis_position(path, 60, tick.arc_length), tick.at, kAxisTolerance);
   }
+}
+
+// A reachable stretch that runs on past vertex 0 is numbered from 0 again there, the 0 at
+// vertex 0's mark: the U turned onto its right side (edge 1) reaches from vertex 2 (arc
+// length 7) round to vertex 1 (arc length 4), 14 of its 17.
+TEST(LiftabilityMapFigure, TicksStartAgainAtVertexZero) {
+  ObjectDescription turned = u_shape();
+  turned.rest_on_edge = 1;
+  const LiftabilityMapFigure figure = figure_of(turned);
+  const std::vector<std::string> texts{"10", "15", "0"};
+  const std::vector<double> from_start{3, 8, 10};
+  ASSERT_EQ(figure.ticks.size(), texts.size());
+  for (std::size_t k = 0; k < texts.size(); ++k) {
+    EXPECT_EQ(figure.ticks[k].text, texts[k]);
+    EXPECT_NEAR(figure.ticks[k].at, from_start[k] / 14 * 60, kAxisTolerance) << texts[k];
+  }
+  const auto vertex_0 = std::find_if(figure.vertices.begin(), figure.vertices.end(),
+                                     [](const MapVertexMark& mark) { return mark.text == "v0"; });
+  ASSERT_NE(vertex_0, figure.vertices.end());
+  EXPECT_NEAR(vertex_0->at, figure.ticks.back().at, kAxisTolerance);
+  EXPECT_FALSE(vertex_0->on_support);
 }
 
 // A point on the support is on no axis; each sweep position lies within its own cell.
