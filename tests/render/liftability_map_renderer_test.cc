@@ -185,6 +185,28 @@ TEST(RenderLiftabilityMap, BestGraspsAreMarkedAndNumbered) {
   EXPECT_NEAR(0.5 * (ring.y0 + ring.y1), y, 1e-9);
 }
 
+// Fifteen best grasps crowded into neighbouring cells of a coarse grid all get their ranks,
+// none over another, each on the grid.
+TEST(RenderLiftabilityMap, CrowdedGraspsAllGetTheirRanks) {
+  PlanRequest request;
+  request.resolution = 24;
+  request.top = 15;
+  const GraspPlan plan = plan_grasps(u_shape(), request);
+  ASSERT_EQ(plan.best.size(), 15U);
+  const figure::LiftabilityMapFigure figure = figure::liftability_map_figure(
+      std::get<PlacedObject>(place_object(u_shape(), FingerPlacement::ignore)), plan);
+  const RenderedImage image = render_liftability_map_image(figure, map_page());
+  const std::vector<PlacedText>& ranks = image.layout.plot_labels;
+  ASSERT_EQ(ranks.size(), 15U);
+  for (std::size_t k = 0; k < ranks.size(); ++k) {
+    EXPECT_TRUE(contains(image.layout.frame, ranks[k].box)) << ranks[k].text;
+    for (std::size_t other = 0; other < k; ++other) {
+      EXPECT_FALSE(overlaps(ranks[k].box, ranks[other].box))
+          << ranks[k].text << " and " << ranks[other].text;
+    }
+  }
+}
+
 // The same figure and page give the same bytes, PNG and PDF.
 TEST(RenderLiftabilityMap, SameFigureSameBytes) {
   const PlannedFigure map = u_shape_map();
