@@ -9,12 +9,15 @@
 
 #include "exit_status.h"
 #include "iglic/core/grasp_plan.h"
+#include "iglic/figure/liftability_map_figure.h"
+#include "iglic/render/liftability_map_renderer.h"
 #include "iglic/core/number_format.h"
 #include "iglic/io/object_reader.h"
 #include "iglic/io/plan_writer.h"
 #include "iglic/io/streams.h"
 #include "bad_records.h"
 #include "block_output.h"
+#include "image_output.h"
 #include "messages.h"
 #include "option_checks.h"
 #include "output_target.h"
@@ -33,6 +36,7 @@ struct PlanOptions {
   std::string rank{"margin"};
   std::optional<std::string> format{};
   std::optional<std::string> output{};
+  std::optional<std::string> map{};  ///< Where to draw the liftability map.
   double vertex_margin{kNearVertexFraction};
   bool keep_going{false};
   std::optional<std::size_t> threads{};
@@ -46,10 +50,12 @@ constexpr std::size_t kMaxTripleResolution = 400;
 // object follows classify's policy for bad records.
 class PlanningVisitor : public io::ObjectVisitor {
  public:
+  /// `map`, where given, is the format to draw the first object's liftability map in.
   PlanningVisitor(io::PlanWriter& writer, io::OutputSink& sink, const PlanRequest& request,
-                  bool keep_going, std::size_t threads, ProgressLine& progress)
+                  bool keep_going, std::size_t threads, ProgressLine& progress,
+                  std::optional<render::ImageFormat> map, std::string_view input_name)
       : writer_(writer), sink_(sink), request_(request), bad_records_(sink, keep_going),
-        threads_(threads), progress_(progress) {}
+        threads_(threads), progress_(progress), map_format_(map), input_name_(input_name) {}
 
   bool on_object(const ObjectDescription& object, std::string_view place) override {
     const auto placed = place_object(object, FingerPlacement::ignore);
@@ -80,6 +86,26 @@ class PlanningVisitor : public io::ObjectVisitor {
     const GraspPlan plan = plan_grasps(object, request_, threads_, shown ? +report : nullptr,
                                        shown ? &context : nullptr);
     writer_.write(object.name, plan);
+    if (map_format_) {
+      if (objects_ > 0) {
+        // Drawn after the run only if it completes: nothing is drawn of this run.
+        map_.reset();
+        too_many_for_map_ = true;
+        print_error("--map draws the plan of one object, and " + std::string(input_name_) +
+                    " holds more: give one object, or leave --map out");
+        return false;
+      }
+      figure::LiftabilityMapOptions options;
+      options.want = request_.want;
+      render::PageOptions page;
+      page.width = render::kMapPageWidth;
+      page.height = render::kMapPageHeight;
+      page.document_time = document_time();
+      map_ = render::render_liftability_map(
+          figure::liftability_map_figure(std::get<PlacedObject>(placed), plan, options), page,
+          *map_format_);
+    }
+    ++objects_;
     return !sink_.failed();
   }
   bool on_record_error(const io::RecordError& error) override {
@@ -89,6 +115,9 @@ class PlanningVisitor : public io::ObjectVisitor {
   }
   void on_warning(std::string_view message) override { bad_records_.warn(message); }
   bool had_bad_record() const { return bad_records_.seen(); }
+  /// The map drawn of the first object, where --map asked for it and it could be drawn.
+  const std::optional<render::RenderResult>& map() const { return map_; }
+  bool too_many_for_map() const { return too_many_for_map_; }
 
  private:
   io::PlanWriter& writer_;
@@ -98,6 +127,11 @@ class PlanningVisitor : public io::ObjectVisitor {
   std::size_t threads_;
   ProgressLine& progress_;
   std::uint64_t object_done_{0};
+  std::optional<render::ImageFormat> map_format_;
+  std::string_view input_name_;
+  std::size_t objects_{0};
+  std::optional<render::RenderResult> map_{};
+  bool too_many_for_map_{false};
 };
 
 int run_plan(const PlanOptions& options) {
@@ -131,6 +165,19 @@ int run_plan(const PlanOptions& options) {
     return kUsageError;
   }
   request.near_vertex_fraction = options.vertex_margin;
+  std::optional<render::ImageFormat> map_format;
+  if (options.map) {
+    if (options.fingers == 3) {
+      print_error("--map draws the map of finger pairs: it takes two fingers");
+      return kUsageError;
+    }
+    map_format = render::image_format_from_path(*options.map);
+    if (!map_format || *options.map == "-") {
+      print_error("--map: cannot tell the image format of " + *options.map +
+                  " from its extension: give a .png, .svg or .pdf file");
+      return kUsageError;
+    }
+  }
   if (const auto refused = refuse_directory_input(options.input)) return *refused;
   std::string why;
   const std::optional<io::ObjectInputFormat> input_format =
@@ -150,6 +197,11 @@ int run_plan(const PlanOptions& options) {
   }
   OutputTarget target(options.output);
   if (target.open_failed()) return kFileError;
+  std::optional<OutputTarget> map_target;
+  if (options.map) {
+    map_target.emplace(options.map);
+    if (map_target->open_failed()) return kFileError;
+  }
 
   io::OutputSink sink(target.fd());
   ProgressLine progress("plan", request.fingers == 2 ? "pairs" : "triples", input, options.quiet);
@@ -161,7 +213,7 @@ int run_plan(const PlanOptions& options) {
     progress.check();
   });
   PlanningVisitor visitor(*writer, sink, request, options.keep_going,
-                          thread_count(options.threads), progress);
+                          thread_count(options.threads), progress, map_format, input.name());
   const io::ReadOutcome outcome = io::read_objects(reader, *input_format, input.name(), visitor,
                                                    io::FingersInInput::optional);
   progress.finish();
@@ -170,11 +222,23 @@ int run_plan(const PlanOptions& options) {
   sink.flush();  // what was written comes out before any message about the input
   int status = visitor.had_bad_record() ? kBadInputData : kSuccess;
   bool complete = !visitor.had_bad_record() || options.keep_going;
-  if (const auto failure = report_read_failure(outcome)) {
+  if (visitor.too_many_for_map()) {
+    status = kUsageError;
+    complete = false;
+  } else if (const auto failure = report_read_failure(outcome)) {
     status = *failure;
     complete = false;
   }
-  return target.finish(sink, complete, status);
+  if (complete && map_target && !visitor.map()) {
+    print_error("--map: " + std::string(input.name()) + " holds no object to draw the map of");
+    status = kBadInputData;
+    complete = false;
+  }
+  status = target.finish(sink, complete, status);
+  if (map_target && complete && status == kSuccess) {
+    return write_image(*visitor.map(), "the liftability map", *map_target);
+  }
+  return status;
 }
 
 }  // namespace
@@ -226,6 +290,12 @@ Subcommand add_plan_command(CLI::App& app) {
                      "Write to FILE, replacing it only when the run completes (default: "
                      "standard output)")
       ->type_name("FILE");
+  command.add_option("--map", options->map,
+                     "Draw the liftability map of one object's plan (two fingers) to FILE, "
+                     ".png, .svg or .pdf, replacing it only when the run completes: finger 1's "
+                     "arc length across, finger 2's up, each pair in its outcome's colour, the "
+                     "best grasps numbered, and the object with the best grasp beside it")
+      ->type_name("FILE");
   command.add_option("--vertex-margin", options->vertex_margin,
                      "Warn about (and rank last) a contact within this fraction of its edge's "
                      "length from a vertex, from 0 to below 0.5 (default 0.05)")
@@ -244,6 +314,7 @@ Subcommand add_plan_command(CLI::App& app) {
       "Examples:\n"
       "  iglic plan samples/objects.json --want lift --format text\n"
       "  iglic plan samples/objects.json --want break4 --rank force --top 3 --format csv\n"
+      "  iglic plan samples/objects-block.json --want lift --map block-map.png\n"
       "  iglic plan samples/objects.json --want lift-clear --fingers 3 --format text\n"
       "\n" + std::string(kExitStatusHelp));
   return {&command, [options] { return run_plan(*options); }, {}};

@@ -36,7 +36,7 @@ _iglic_options() {
            "-f --format -o --output --keep-going --threads -q --quiet" ;;
     plan)
       echo "-h --help --want --fingers --resolution --top --rank --input-format -f --format" \
-           "-o --output --vertex-margin --keep-going --threads -q --quiet" ;;
+           "-o --output --map --vertex-margin --keep-going --threads -q --quiet" ;;
     chart) echo "-h --help --ratio $images --title --ratios --degrees --shade" ;;
     draw)
       echo "-h --help --input-format --object --title --no-chart --vertex-margin $images" ;;
@@ -287,6 +287,7 @@ _iglic_complete() {
           _iglic_files $(_iglic_input_extensions "$subcommand")
         fi ;;
       -o | --output) _iglic_files $(_iglic_output_extensions "$subcommand" "$format") ;;
+      --map) _iglic_files png svg pdf ;;
       *) _iglic_words "$(_iglic_option_values "$subcommand" "$prev")" ;;
     esac
     return

@@ -59,6 +59,8 @@ constexpr double kVertexLineHalo = 1.8;
 constexpr double kVertexLineCore = 0.6;
 constexpr std::array<double, 2> kVertexLineDashes{3.0, 2.0};
 constexpr double kStretchJoinLine = 1.2;
+// The least distance between two vertex lines drawn across the grid, points.
+constexpr double kLeastVertexLineGap = 14;
 // The key's sample of the object's banded boundary.
 constexpr double kBandSample = 16;
 
@@ -275,10 +277,17 @@ class MapPainter {
 
   void draw_vertex_lines() {
     const Box& f = layout_.frame;
+    // On an object of many short edges the lines would hatch the grid over: a line closer
+    // than kLeastVertexLineGap to the one before is left off (its name is thinned the same
+    // way), but every join of two stretches is drawn.
+    double last = -1e9;
     for (const figure::MapVertexMark& mark : figure_.vertices) {
       // The grid's edges are the frame already.
       if (mark.at <= 0 || mark.at >= n()) continue;
-      trace_vertex_line({x_of(mark.at), f.y0}, {x_of(mark.at), f.y1}, mark.on_support);
+      const double x = x_of(mark.at);
+      if (!mark.on_support && x - last < kLeastVertexLineGap) continue;
+      last = x;
+      trace_vertex_line({x, f.y0}, {x, f.y1}, mark.on_support);
       trace_vertex_line({f.x0, y_of(mark.at)}, {f.x1, y_of(mark.at)}, mark.on_support);
     }
   }

@@ -190,5 +190,35 @@ TEST(PlanCommand, BadRequestsAndObjects) {
   EXPECT_EQ(read_file(directory + "/out.csv"), "kept\n");
 }
 
+// --map draws one object's liftability map in the format its extension names, and only
+// when the run completes; it takes two fingers and one object.
+TEST(PlanCommand, MapOfOneObject) {
+  const std::string directory = make_scratch_directory("plan_map");
+  const ProcessResult png = run_iglic({"plan", "samples/objects-block.json", "--want", "lift",
+                                       "--resolution", "60", "--map", directory + "/map.png"});
+  ASSERT_EQ(png.exit_status, 0) << png.standard_error;
+  EXPECT_EQ(read_file(directory + "/map.png").substr(1, 3), "PNG");
+  const ProcessResult svg = run_iglic({"plan", "samples/objects-block.json", "--want", "lift",
+                                       "--resolution", "60", "--map", directory + "/map.svg"});
+  ASSERT_EQ(svg.exit_status, 0) << svg.standard_error;
+  EXPECT_TRUE(contains(read_file(directory + "/map.svg"), "<svg"));
+  // Many objects: a usage error, and the map file is left alone.
+  write_file(directory + "/kept.png", "kept");
+  const ProcessResult many = run_iglic({"plan", "samples/objects.json", "--want", "lift",
+                                        "--resolution", "30", "--map", directory + "/kept.png"});
+  EXPECT_EQ(many.exit_status, 1);
+  EXPECT_TRUE(contains(many.standard_error, "--map draws the plan of one object")) << many.standard_error;
+  EXPECT_EQ(read_file(directory + "/kept.png"), "kept");
+  const ProcessResult three = run_iglic({"plan", "samples/objects-block.json", "--want",
+                                         "lift-clear", "--fingers", "3", "--map",
+                                         directory + "/three.png"});
+  EXPECT_EQ(three.exit_status, 1);
+  EXPECT_TRUE(contains(three.standard_error, "--map draws the map of finger pairs"));
+  const ProcessResult unknown = run_iglic({"plan", "samples/objects-block.json", "--want", "lift",
+                                           "--map", directory + "/map.gif"});
+  EXPECT_EQ(unknown.exit_status, 1);
+  EXPECT_TRUE(contains(unknown.standard_error, "give a .png, .svg or .pdf file"));
+}
+
 }  // namespace
 }  // namespace iglic::testing
