@@ -1,6 +1,8 @@
 #include "iglic/core/arc_margin.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "iglic/core/chart_margins.h"
 #include "iglic/core/two_finger_grasp.h"
@@ -36,8 +38,25 @@ std::optional<RatioChange> change_along_edge(std::size_t finger, const FingerCon
   // Fingers that oppose put P inside the chart, where nothing slides.
   if (reference == Outcome::slide) return RatioChange{0.0, classify(from->configuration).outcome};
   const std::optional<ChartLabelling> to = label_for_chart(with_moved(finger, end, other), support);
-  return first_outcome_change(from->configuration, from->configuration.ratio,
-                              to->configuration.ratio, reference);
+  const double r0 = from->configuration.ratio;
+  const double r1 = to->configuration.ratio;
+  // Most edges of a finely divided boundary hold no breakpoint of chart_margins.h: where
+  // the outcome at the start is the reference and none of r = 0, -f and rho_g f (f =
+  // n24 - r) lies within the slide's ratios, with room for rounding, nothing changes on it.
+  const LiftabilityResult at_start = classify(from->configuration);
+  if (at_start.outcome == reference && at_start.n24) {
+    const double f = *at_start.n24 - r0;
+    const double rho = from->configuration.tg_ratio.value_or(0.0);
+    const double lo = std::min(r0, r1);
+    const double hi = std::max(r0, r1);
+    bool breakpoint_within = false;
+    for (const double b : {0.0, -f, rho * f}) {
+      const double room = 1e-9 * (1.0 + std::abs(b) + std::abs(f));
+      if (b >= lo - room && b <= hi + room) breakpoint_within = true;
+    }
+    if (!breakpoint_within) return std::nullopt;
+  }
+  return first_outcome_change(from->configuration, r0, r1, reference);
 }
 
 }  // namespace

@@ -14,12 +14,13 @@ BoundaryPath::BoundaryPath(const PlacedObject& object)
   edge_length_.reserve(n);
   edge_normal_.reserve(n);
   vertex_on_support_.reserve(n);
+  const Orientation turn = orientation(object.polygon);
   for (std::size_t i = 0; i < n; ++i) {
     const Segment edge = polygon_edge(object.polygon, i);
     edge_start_.push_back(perimeter_);
     edge_length_.push_back(std::hypot(edge.end.x - edge.start.x, edge.end.y - edge.start.y));
     perimeter_ += edge_length_.back();
-    edge_normal_.push_back(inward_normal_angle(object.polygon, i));
+    edge_normal_.push_back(inward_normal_angle(object.polygon, i, turn));
     vertex_on_support_.push_back(vertices_[i].y <= support_height_ + reach_);
   }
   // The stretches run from one vertex on the support to the next, over edges that leave it.

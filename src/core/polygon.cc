@@ -136,13 +136,16 @@ double boundary_reach(const Polygon& polygon) {
 }
 
 double inward_normal_angle(const Polygon& polygon, std::size_t i) {
+  return inward_normal_angle(polygon, i, orientation(polygon));
+}
+
+double inward_normal_angle(const Polygon& polygon, std::size_t i, Orientation turn) {
   const Segment edge = polygon_edge(polygon, i);
   const double dx = edge.end.x - edge.start.x;
   const double dy = edge.end.y - edge.start.y;
   // The left normal (-dy, dx) points inwards on a counter-clockwise boundary.
-  const double angle = orientation(polygon) == Orientation::counter_clockwise
-                           ? std::atan2(dx, -dy)
-                           : std::atan2(-dx, dy);
+  const double angle =
+      turn == Orientation::counter_clockwise ? std::atan2(dx, -dy) : std::atan2(-dx, dy);
   return normalize_to_minus_pi_pi(angle);
 }
 

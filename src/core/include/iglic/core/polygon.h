@@ -76,6 +76,9 @@ double boundary_reach(const Polygon& polygon);
 /// of a counter-clockwise boundary, the right normal of a clockwise one.
 /// Precondition: polygon_error is empty and i < polygon.vertices.size().
 double inward_normal_angle(const Polygon& polygon, std::size_t i);
+/// The same for a polygon whose orientation is known: O(1), where the one above measures
+/// the orientation (O(n)) first; for loops over every edge.
+double inward_normal_angle(const Polygon& polygon, std::size_t i, Orientation turn);
 
 /// The convex hull's vertices, counter-clockwise from the lowest-leftmost, without points
 /// on the hull's edges (Andrew's monotone chain, O(n log n)).
