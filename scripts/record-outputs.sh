@@ -123,3 +123,19 @@ run robust samples/objects-block.json --sigma-pos 0 --sigma-angle 0 --sigma-cg 0
   --format text
 run robust tests/bad_inputs/objects/mixed.jsonl --sigma-pos 0.01 --sigma-angle 0.01 \
   --sigma-cg 0.01 --samples 1000
+
+# Plans, last so that the runs before keep their numbers: the sample objects for every
+# wanted outcome and ranking in every format, three fingers, the U's map in PNG, SVG and
+# PDF, and the refusals (a second object with --map; bad objects).
+for format in jsonl json csv text; do
+  run plan samples/objects.json --want lift --resolution 80 --format "$format"
+done
+for want in break3 break4; do
+  run plan samples/objects.json --want "$want" --resolution 80 --rank force --format jsonl
+done
+run plan samples/objects.jsonl --want lift-clear --fingers 3 --resolution 20 --format jsonl
+for format in png svg pdf; do
+  run plan samples/u-shape.json --want lift --resolution 120 --map "@IMAGE.$format"
+done
+run plan samples/objects.json --want lift --resolution 20 --map @IMAGE.png
+run plan tests/bad_inputs/objects/mixed.jsonl --want lift --resolution 20 --keep-going
