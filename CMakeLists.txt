@@ -232,6 +232,7 @@ if(IGLIC_BUILD_CLI)
     cli/chart_command.cc
     cli/chart_options.cc
     cli/analyze_command.cc
+    cli/object_io_options.cc
     cli/plan_command.cc
     cli/classify_command.cc
     cli/draw_command.cc

@@ -21,6 +21,7 @@
 #include "bad_records.h"
 #include "block_output.h"
 #include "messages.h"
+#include "object_io_options.h"
 #include "option_checks.h"
 #include "output_target.h"
 #include "progress.h"
@@ -184,10 +185,6 @@ ParallelRun analyze_lines_in_parallel(const AnalyzeOptions& options, std::size_t
   return run;
 }
 
-io::OutputFormat default_output_format(io::ObjectInputFormat format) {
-  return format == io::ObjectInputFormat::json ? io::OutputFormat::json : io::OutputFormat::jsonl;
-}
-
 int run_analyze(const AnalyzeOptions& options) {
   if (!(options.vertex_margin >= 0 && options.vertex_margin < 0.5)) {
     print_error("--vertex-margin: " + rounded_number(options.vertex_margin, 7) +
@@ -195,15 +192,11 @@ int run_analyze(const AnalyzeOptions& options) {
     return kUsageError;
   }
   if (const auto refused = refuse_directory_input(options.input)) return *refused;
-  std::string why;
-  const std::optional<io::ObjectInputFormat> input_format =
-      io::choose_object_input_format(options.input, options.input_format, why);
-  if (!input_format) {
-    print_error(why);
-    return kUsageError;
-  }
-  const io::OutputFormat format = options.format ? *io::output_format_from_name(*options.format)
-                                                 : default_output_format(*input_format);
+  const std::optional<ObjectRunFormats> formats =
+      object_run_formats(options.input, options.input_format, options.format);
+  if (!formats) return kUsageError;
+  const io::ObjectInputFormat input_format = formats->input;
+  const io::OutputFormat format = formats->output;
   if (const auto refused = refuse_header_option(options.no_header, format)) return *refused;
 
   const io::InputFile input(options.input);
@@ -222,7 +215,7 @@ int run_analyze(const AnalyzeOptions& options) {
   io::ReadOutcome outcome;
   bool had_bad_record = false;
   if (!options.no_header) writer->begin();
-  if (threads > 1 && *input_format == io::ObjectInputFormat::jsonl) {
+  if (threads > 1 && input_format == io::ObjectInputFormat::jsonl) {
     ParallelRun run =
         analyze_lines_in_parallel(options, threads, input, *writer, sink, format, progress);
     outcome = std::move(run.outcome);
@@ -235,7 +228,7 @@ int run_analyze(const AnalyzeOptions& options) {
     });
     progress.measure_bytes_with([&reader] { return reader.bytes_consumed(); });
     AnalyzingVisitor visitor(*writer, sink, options.keep_going, options.vertex_margin, progress);
-    outcome = io::read_objects(reader, *input_format, input.name(), visitor);
+    outcome = io::read_objects(reader, input_format, input.name(), visitor);
     had_bad_record = visitor.had_bad_record();
   }
   progress.finish();
@@ -263,19 +256,7 @@ Subcommand add_analyze_command(CLI::App& app) {
                      "(- for standard input with --input-format)")
       ->required()
       ->type_name("");
-  command.add_option("--input-format", options->input_format,
-                     "json or jsonl: the input's format, where its extension does not tell")
-      ->check(one_of({"json", "jsonl"}))
-      ->type_name("FORMAT");
-  command.add_option("-f,--format", options->format,
-                     "text, csv, jsonl or json: the output format (default: the input's, json "
-                     "or jsonl)")
-      ->check(one_of({"text", "csv", "jsonl", "json"}))
-      ->type_name("FORMAT");
-  command.add_option("-o,--output", options->output,
-                     "Write to FILE, replacing it only when the run completes (default: "
-                     "standard output)")
-      ->type_name("FILE");
+  add_object_io_options(command, options->input_format, options->format, options->output);
   command.add_option("--vertex-margin", options->vertex_margin,
                      "Warn about a contact within this fraction of its edge's length from a "
                      "vertex, from 0 to below 0.5 (default 0.05)")

@@ -19,6 +19,7 @@
 #include "block_output.h"
 #include "image_output.h"
 #include "messages.h"
+#include "object_io_options.h"
 #include "option_checks.h"
 #include "output_target.h"
 #include "progress.h"
@@ -179,17 +180,11 @@ int run_plan(const PlanOptions& options) {
     }
   }
   if (const auto refused = refuse_directory_input(options.input)) return *refused;
-  std::string why;
-  const std::optional<io::ObjectInputFormat> input_format =
-      io::choose_object_input_format(options.input, options.input_format, why);
-  if (!input_format) {
-    print_error(why);
-    return kUsageError;
-  }
-  const io::OutputFormat format =
-      options.format ? *io::output_format_from_name(*options.format)
-                     : (*input_format == io::ObjectInputFormat::json ? io::OutputFormat::json
-                                                                     : io::OutputFormat::jsonl);
+  const std::optional<ObjectRunFormats> formats =
+      object_run_formats(options.input, options.input_format, options.format);
+  if (!formats) return kUsageError;
+  const io::ObjectInputFormat input_format = formats->input;
+  const io::OutputFormat format = formats->output;
   const io::InputFile input(options.input);
   if (!input.ok()) {
     print_error(input.error());
@@ -214,7 +209,7 @@ int run_plan(const PlanOptions& options) {
   });
   PlanningVisitor visitor(*writer, sink, request, options.keep_going,
                           thread_count(options.threads), progress, map_format, input.name());
-  const io::ReadOutcome outcome = io::read_objects(reader, *input_format, input.name(), visitor,
+  const io::ReadOutcome outcome = io::read_objects(reader, input_format, input.name(), visitor,
                                                    io::FingersInInput::optional);
   progress.finish();
   writer->end();
@@ -277,19 +272,7 @@ Subcommand add_plan_command(CLI::App& app) {
                      "c2*, smallest first; three fingers by their total force")
       ->check(one_of({"margin", "force"}))
       ->type_name("BY");
-  command.add_option("--input-format", options->input_format,
-                     "json or jsonl: the input's format, where its extension does not tell")
-      ->check(one_of({"json", "jsonl"}))
-      ->type_name("FORMAT");
-  command.add_option("-f,--format", options->format,
-                     "text, csv, jsonl or json: the output format (default: the input's, json "
-                     "or jsonl)")
-      ->check(one_of({"text", "csv", "jsonl", "json"}))
-      ->type_name("FORMAT");
-  command.add_option("-o,--output", options->output,
-                     "Write to FILE, replacing it only when the run completes (default: "
-                     "standard output)")
-      ->type_name("FILE");
+  add_object_io_options(command, options->input_format, options->format, options->output);
   command.add_option("--map", options->map,
                      "Draw the liftability map of one object's plan (two fingers) to FILE, "
                      ".png, .svg or .pdf, replacing it only when the run completes: finger 1's "

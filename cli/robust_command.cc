@@ -22,6 +22,7 @@
 #include "iglic/io/streams.h"
 #include "bad_records.h"
 #include "messages.h"
+#include "object_io_options.h"
 #include "option_checks.h"
 #include "output_target.h"
 #include "progress.h"
@@ -216,10 +217,6 @@ bool check_sigma(std::string_view option, double value, std::string_view unit) {
   return false;
 }
 
-io::OutputFormat default_output_format(io::ObjectInputFormat format) {
-  return format == io::ObjectInputFormat::json ? io::OutputFormat::json : io::OutputFormat::jsonl;
-}
-
 int run_robust(const RobustOptions& options) {
   if (!check_sigma("--sigma-pos", options.sigma_pos, "length units along the boundary") ||
       !check_sigma("--sigma-angle", options.sigma_angle, "radians") ||
@@ -227,15 +224,11 @@ int run_robust(const RobustOptions& options) {
     return kUsageError;
   }
   if (const auto refused = refuse_directory_input(options.input)) return *refused;
-  std::string why;
-  const std::optional<io::ObjectInputFormat> input_format =
-      io::choose_object_input_format(options.input, options.input_format, why);
-  if (!input_format) {
-    print_error(why);
-    return kUsageError;
-  }
-  const io::OutputFormat format = options.format ? *io::output_format_from_name(*options.format)
-                                                 : default_output_format(*input_format);
+  const std::optional<ObjectRunFormats> formats =
+      object_run_formats(options.input, options.input_format, options.format);
+  if (!formats) return kUsageError;
+  const io::ObjectInputFormat input_format = formats->input;
+  const io::OutputFormat format = formats->output;
 
   const io::InputFile input(options.input);
   if (!input.ok()) {
@@ -255,7 +248,7 @@ int run_robust(const RobustOptions& options) {
     progress.check();
   });
   SamplingVisitor visitor(options, thread_count(options.threads), *writer, sink, progress, reader);
-  const io::ReadOutcome outcome = io::read_objects(reader, *input_format, input.name(), visitor);
+  const io::ReadOutcome outcome = io::read_objects(reader, input_format, input.name(), visitor);
   progress.finish();
   writer->end();
 
@@ -310,19 +303,7 @@ Subcommand add_robust_command(CLI::App& app) {
                      "18446744073709551615 (default 1): the same seed gives the same output")
       ->check(whole_number_from(0, UINT64_MAX))
       ->type_name("K");
-  command.add_option("--input-format", options->input_format,
-                     "json or jsonl: the input's format, where its extension does not tell")
-      ->check(one_of({"json", "jsonl"}))
-      ->type_name("FORMAT");
-  command.add_option("-f,--format", options->format,
-                     "text, csv, jsonl or json: the output format (default: the input's, json "
-                     "or jsonl)")
-      ->check(one_of({"text", "csv", "jsonl", "json"}))
-      ->type_name("FORMAT");
-  command.add_option("-o,--output", options->output,
-                     "Write to FILE, replacing it only when the run completes (default: "
-                     "standard output)")
-      ->type_name("FILE");
+  add_object_io_options(command, options->input_format, options->format, options->output);
   command.add_flag("--keep-going", options->keep_going,
                    "Give a bad object an output row with its error and go on (the exit status "
                    "is still 2)");
