@@ -52,6 +52,22 @@ void draw_centre_of_gravity(Canvas& canvas, PagePoint at) {
   cairo_fill(cairo);
 }
 
+void draw_support(Canvas& canvas, double y, double x0, double x1) {
+  cairo_t* cairo = canvas.cairo();
+  canvas.set_colour(kSupportHatch);
+  cairo_set_line_width(cairo, kSupportHatchWidth);
+  for (double x = x0 + kSupportHatchDepth; x <= x1; x += kSupportHatchStep) {
+    cairo_move_to(cairo, x, y);
+    cairo_line_to(cairo, x - kSupportHatchDepth, y + kSupportHatchDepth);
+  }
+  cairo_stroke(cairo);
+  canvas.set_colour(kObjectOutline);
+  cairo_set_line_width(cairo, kSupportLineWidth);
+  cairo_move_to(cairo, x0, y);
+  cairo_line_to(cairo, x1, y);
+  cairo_stroke(cairo);
+}
+
 void draw_warning_ring(Canvas& canvas, PagePoint at) {
   cairo_t* cairo = canvas.cairo();
   cairo_new_path(cairo);

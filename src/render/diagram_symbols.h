@@ -15,6 +15,10 @@ void draw_contact_disc(Canvas& canvas, PagePoint at, double radius, const Rgb& f
 /// The centre of gravity as mechanics draws it: a disc quartered black and white.
 void draw_centre_of_gravity(Canvas& canvas, PagePoint at);
 
+/// The support as mechanics draws a fixed surface: a line at height `y` from `x0` to `x1`
+/// (page units), with hatching below it.
+void draw_support(Canvas& canvas, double y, double x0, double x1);
+
 /// The dotted ring about a finger's contact that a contact warning names.
 void draw_warning_ring(Canvas& canvas, PagePoint at);
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cairo_handles.h"
+#include "diagram_symbols.h"
 #include "iglic/render/liftability_map_renderer.h"
 #include "object_diagram_painter.h"
 #include "style.h"
@@ -559,18 +560,7 @@ class MapPainter {
     const double y = object.y_of(figure_.support_height);
     const double x0 = object.x_of(w.x_min);
     const double x1 = object.x_of(w.x_max);
-    canvas_.set_colour(kSupportHatch);
-    cairo_set_line_width(cairo_, kSupportHatchWidth);
-    for (double x = x0 + kSupportHatchDepth; x <= x1; x += kSupportHatchStep) {
-      cairo_move_to(cairo_, x, y);
-      cairo_line_to(cairo_, x - kSupportHatchDepth, y + kSupportHatchDepth);
-    }
-    cairo_stroke(cairo_);
-    canvas_.set_colour(kObjectOutline);
-    cairo_set_line_width(cairo_, kSupportLineWidth);
-    cairo_move_to(cairo_, x0, y);
-    cairo_line_to(cairo_, x1, y);
-    cairo_stroke(cairo_);
+    draw_support(canvas_, y, x0, x1);
     draw_boundary(canvas_, object);
     canvas_.trace_polygon(outline);
     canvas_.set_colour(kObjectOutline);

@@ -51,18 +51,7 @@ void ObjectDiagramPainter::draw_object() {
   const double y = layout_.y_of(diagram_.support_height);
   const double x0 = layout_.x_of(diagram_.support_x_min);
   const double x1 = layout_.x_of(diagram_.support_x_max);
-  canvas_.set_colour(kSupportHatch);
-  cairo_set_line_width(cairo_, kSupportHatchWidth);
-  for (double x = x0 + kSupportHatchDepth; x <= x1; x += kSupportHatchStep) {
-    cairo_move_to(cairo_, x, y);
-    cairo_line_to(cairo_, x - kSupportHatchDepth, y + kSupportHatchDepth);
-  }
-  cairo_stroke(cairo_);
-  canvas_.set_colour(kObjectOutline);
-  cairo_set_line_width(cairo_, kSupportLineWidth);
-  cairo_move_to(cairo_, x0, y);
-  cairo_line_to(cairo_, x1, y);
-  cairo_stroke(cairo_);
+  draw_support(canvas_, y, x0, x1);
   firm_.push_back({x0, y - 1, x1, y + kSupportHatchDepth});
 
   // Lines of action under the outline, so that the object's shape stays crisp.
